@@ -1,0 +1,289 @@
+/**
+ * @file
+ * The stabilized Q1Q1 incompressible Navier-Stokes solver (design.md,
+ * section 3, "Fluid"): SUPG + PSPG + LSIC, steady/BDF1/BDF2, Newton with a
+ * line search, GMRES (ILU or AMG) or a direct solver, on a
+ * parallel::distributed::Triangulation with Trilinos linear algebra.
+ */
+#ifndef ifem_fluid_navier_stokes_h
+#define ifem_fluid_navier_stokes_h
+
+#include <ifem/base/functions.h>
+#include <ifem/fluid/parameters.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    using namespace dealii;
+
+    /** What one solve (a steady solve or one time step) took. */
+    struct SolveInfo
+    {
+      unsigned int newton_iterations = 0;
+      /** GMRES iterations summed over the Newton iterations (0 for the
+          direct solver). */
+      unsigned int linear_iterations = 0;
+      /** Initial and final l2 norm of the (condensed) residual. */
+      double initial_residual = 0;
+      double final_residual   = 0;
+    };
+
+    /**
+     * The fluid solver. One DoFHandler for FESystem(FE_Q(1)^dim, FE_Q(1)):
+     * velocity components 0..dim-1, pressure component dim; non-block
+     * Trilinos vectors and matrix; AffineConstraints with hanging nodes,
+     * periodicity and Dirichlet data.
+     *
+     * The weak form uses the Laplacian form of the viscous term, so that the
+     * natural ("do-nothing") condition is mu grad(u) n - p n = 0, the one of
+     * the DFG benchmarks. With the residual
+     *   r_M = rho (du/dt + u.grad u) - mu Lap u + grad p - f
+     * the discrete residual of test functions (v, q) is
+     *   (rho du/dt + rho u.grad u - f, v) + (mu grad u, grad v) - (p, div v)
+     *   + (q, div u) + sum_K (tau (u.grad) v + tau/rho grad q, r_M)_K
+     *   + sum_K (rho tau_LSIC div u, div v)_K + boundary terms - F_ext,
+     * where F_ext is an external nodal force vector (set_external_force()).
+     *
+     * Use:
+     * @code
+     *   NavierStokes<2> ns(MPI_COMM_WORLD, params);
+     *   ns.make_mesh();     // or fill ns.get_triangulation() yourself
+     *   ns.setup();         // DoFs, constraints, initial condition
+     *   while (ns.time() < end) { ns.set_external_force(f); ns.advance(); }
+     * @endcode
+     */
+    template <int dim>
+    class NavierStokes
+    {
+    public:
+      NavierStokes(const MPI_Comm                comm,
+                   const NavierStokesParameters &parameters);
+      ~NavierStokes();
+
+      /**
+       * Creates the mesh of the `Mesh` parameters, declares the periodic
+       * pairs to p4est on the coarse mesh and then refines (globally and in
+       * the local refinement boxes). Checks that every boundary id named by
+       * a boundary condition exists.
+       */
+      void
+      make_mesh();
+
+      /**
+       * Distributes the DoFs, builds constraints and matrices and sets the
+       * solution to the initial condition at time zero. Call it after
+       * make_mesh() or after filling get_triangulation() yourself.
+       */
+      void
+      setup();
+
+      /** Sets solution and the old solutions to @p initial (dim + 1
+          components) at the current time. */
+      void
+      set_initial_condition(const Function<dim> &initial);
+
+      /** Solves the steady equations by Newton from the current solution
+          (time and boundary data at the current time). */
+      SolveInfo
+      solve_steady();
+
+      /**
+       * Advances one time step dt of the `Time stepping` scheme (BDF1 or
+       * BDF2, the first BDF2 step being BDF1). On failure the solution and
+       * time are those of the last good step and SolverFailure is thrown.
+       */
+      SolveInfo
+      advance();
+
+      /**
+       * Refines and coarsens the cells the caller has flagged on
+       * get_triangulation(), transferring the solution and the old
+       * solutions, and rebuilds DoFs, constraints and matrices. A set
+       * external force is dropped (its layout changes).
+       */
+      void
+      refine_flagged_cells();
+
+      /**
+       * An external nodal force vector in the DoF layout of dof_handler
+       * (locally owned, velocity components; pressure entries are ignored
+       * as forces on the continuity equation would be meaningless) added to
+       * the right-hand side of the momentum equations as it is, not
+       * integrated: it is what the IFEM spreading produces. Constrained
+       * entries are condensed onto their masters.
+       */
+      void
+      set_external_force(const TrilinosWrappers::MPI::Vector &force);
+
+      /** Removes the external force. */
+      void
+      clear_external_force();
+
+      /**
+       * A body force per unit volume (dim components, or dim + 1 with the
+       * last ignored), evaluated at the new time level; replaces the
+       * `Body force` of the parameters. nullptr removes it.
+       */
+      void
+      set_body_force(std::shared_ptr<Function<dim>> force);
+
+      /**
+       * Writes solution-NNNN.pvtu (velocity, pressure, subdomain) into
+       * @p directory with NNNN = @p index and adds it to @p record.
+       */
+      void
+      write_output(const std::string &directory,
+                   const unsigned int index,
+                   PVDRecord         &record) const;
+
+      /** @name Access for monitors, coupling and FSI drivers */
+      /** @{ */
+      parallel::distributed::Triangulation<dim> &
+      get_triangulation();
+      const parallel::distributed::Triangulation<dim> &
+      get_triangulation() const;
+      const DoFHandler<dim> &
+      get_dof_handler() const;
+      const FESystem<dim> &
+      get_fe() const;
+      const Mapping<dim> &
+      get_mapping() const;
+      /** The constraints of the solution (hanging nodes, periodicity,
+          Dirichlet values at the current time). */
+      const AffineConstraints<double> &
+      get_constraints() const;
+      /** The same with homogeneous Dirichlet values: what a force vector
+          or an update is condensed with. */
+      const AffineConstraints<double> &
+      get_zero_constraints() const;
+      const IndexSet &
+      locally_owned_dofs() const;
+      const IndexSet &
+      locally_relevant_dofs() const;
+      /** The current solution, ghosted (locally relevant). */
+      const TrilinosWrappers::MPI::Vector &
+      get_solution() const;
+      /** The BDF time derivative du/dt of the last step, ghosted (zero for
+          the steady scheme and before the first step). */
+      const TrilinosWrappers::MPI::Vector &
+      get_time_derivative() const;
+      /** Replaces the current solution (a locally owned or ghosted vector). */
+      void
+      set_solution(const TrilinosWrappers::MPI::Vector &solution);
+      double
+      time() const;
+      unsigned int
+      step_number() const;
+      double
+      density() const;
+      double
+      viscosity() const;
+      const NavierStokesParameters &
+      get_parameters() const;
+      TimerOutput &
+      get_timer();
+      /** @} */
+
+      /**
+       * @name The discrete operator, for tests and custom drivers
+       * assemble() computes system_rhs = -R(U) and, if @p assemble_matrix,
+       * system_matrix = dR/dU (the d tau/dU terms left out) at the
+       * ghosted @p evaluation_point, condensed with the zero constraints.
+       * If @p stabilization_point is given, tau and the element length are
+       * computed from it instead of the evaluation point: with it fixed,
+       * the Jacobian is the exact derivative of the residual (what the
+       * finite-difference test checks).
+       */
+      /** @{ */
+      void
+      assemble(const TrilinosWrappers::MPI::Vector &evaluation_point,
+               const bool                           assemble_matrix,
+               const TrilinosWrappers::MPI::Vector *stabilization_point
+               = nullptr);
+      const TrilinosWrappers::SparseMatrix &
+      get_system_matrix() const;
+      const TrilinosWrappers::MPI::Vector &
+      get_system_rhs() const;
+      /** Sets the BDF coefficients (a_0, a_1, a_2) and dt used by
+          assemble(); the time-stepping functions set them themselves. */
+      void
+      set_time_discretization(const std::array<double, 3> &bdf,
+                              const double                 dt);
+      /** Sets the old solutions u^n and u^{n-1} (locally owned or ghosted). */
+      void
+      set_old_solutions(const TrilinosWrappers::MPI::Vector &old_solution,
+                        const TrilinosWrappers::MPI::Vector &older_solution);
+      /** @} */
+
+    private:
+      void
+      setup_dofs();
+      void
+      make_constraints(const double t);
+      /** Newton on the current step; returns its statistics or throws. */
+      SolveInfo
+      newton(const std::string &what);
+      unsigned int
+      solve_linear(TrilinosWrappers::MPI::Vector       &update,
+                   const TrilinosWrappers::MPI::Vector &rhs);
+
+      MPI_Comm                                  comm;
+      NavierStokesParameters                    params;
+      ConditionalOStream                        pcout;
+      mutable TimerOutput                       timer;
+      parallel::distributed::Triangulation<dim> triangulation;
+      MappingQ<dim>                             mapping;
+      FESystem<dim>                             fe;
+      DoFHandler<dim>                           dof_handler;
+
+      IndexSet                  owned_dofs;
+      IndexSet                  relevant_dofs;
+      AffineConstraints<double> constraints;
+      AffineConstraints<double> zero_constraints;
+      std::vector<
+        GridTools::PeriodicFacePair<typename DoFHandler<dim>::cell_iterator>>
+        periodic_dof_faces;
+
+      TrilinosWrappers::SparseMatrix system_matrix;
+      TrilinosWrappers::MPI::Vector  system_rhs;
+      TrilinosWrappers::MPI::Vector  solution;       // ghosted
+      TrilinosWrappers::MPI::Vector  old_solution;   // ghosted, u^n
+      TrilinosWrappers::MPI::Vector  older_solution; // ghosted, u^{n-1}
+      TrilinosWrappers::MPI::Vector  time_derivative;
+      TrilinosWrappers::MPI::Vector  external_force; // owned, condensed
+      bool                           has_external_force = false;
+
+      std::vector<std::unique_ptr<Function<dim>>> boundary_functions;
+      std::shared_ptr<Function<dim>>              body_force;
+      std::unique_ptr<Function<dim>>              pressure_value;
+
+      std::array<double, 3> bdf          = {{0., 0., 0.}};
+      double                bdf_dt       = 0.;
+      double                current_time = 0.;
+      unsigned int          current_step = 0;
+    };
+  } // namespace fluid
+} // namespace ifem
+
+#endif

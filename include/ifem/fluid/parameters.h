@@ -1,0 +1,151 @@
+/**
+ * @file
+ * The .prm entries of the fluid solver: physical properties, boundary
+ * conditions by boundary id, body force, initial condition, stabilization,
+ * nonlinear and linear solver.
+ */
+#ifndef ifem_fluid_parameters_h
+#define ifem_fluid_parameters_h
+
+#include <ifem/base/mesh.h>
+#include <ifem/base/time_stepping.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/types.h>
+
+#include <string>
+#include <vector>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    using namespace dealii;
+
+    /**
+     * One boundary condition: a type and the boundary ids it applies to.
+     * Boundary ids that no condition names are do-nothing boundaries (the
+     * natural condition mu grad(u) n - p n = 0 of the weak form).
+     */
+    struct BoundaryCondition
+    {
+      enum class Type
+      {
+        /** u = 0 */
+        noslip,
+        /** u = g(x, t), `Velocity` (a muparser function per component) */
+        dirichlet,
+        /** u . n = 0, free tangential velocity */
+        slip,
+        /** the natural condition: nothing is added */
+        do_nothing,
+        /** mu grad(u) n - p n = t(x, t), `Traction` (dim components) */
+        traction,
+        /** mu grad(u) n - p n = -P(x, t) n, `Pressure` (one component);
+            P may be time-periodic, e.g. `1 + 0.1*sin(2*pi*t)` */
+        pressure,
+        /** the ids are identified with `Periodic boundary id` by a
+            translation along `Periodic direction` */
+        periodic
+      };
+
+      Type                            type = Type::do_nothing;
+      std::vector<types::boundary_id> ids;
+      /** `;`-separated expressions in x, y, (z), t: the velocity or the
+          traction vector; empty means zero. */
+      std::string vector_function;
+      /** An expression in x, y, (z), t: the pressure of Type::pressure. */
+      std::string pressure_function = "0";
+      /** The partner of a periodic pair and the direction of translation. */
+      types::boundary_id periodic_id        = 0;
+      unsigned int       periodic_direction = 0;
+      /** The entry's name in the .prm, for error messages. */
+      std::string name;
+    };
+
+    /**
+     * All parameters of a NavierStokes solver. A researcher who builds a
+     * solver in code fills this struct directly; a driver reads it from a
+     * ParameterHandler with declare_parameters() and parse_parameters().
+     */
+    struct NavierStokesParameters
+    {
+      /** `Physical properties/Density` rho and `Viscosity` mu (dynamic). */
+      double density   = 1.;
+      double viscosity = 1e-2;
+
+      TimeStepping   time;
+      MeshParameters mesh;
+
+      std::vector<BoundaryCondition> boundary_conditions;
+
+      /**
+       * `Pressure reference/Point`: a mesh vertex where the pressure is
+       * fixed to `Value` (a function of x and t). Needed when the velocity
+       * is prescribed on the whole boundary; empty means none.
+       */
+      std::vector<double> pressure_point;
+      std::string         pressure_value = "0";
+
+      /** `Body force/Force`: a force per unit volume, dim expressions. */
+      std::string body_force;
+      /** `Initial condition/Velocity` and `Pressure`. */
+      std::string initial_velocity;
+      std::string initial_pressure = "0";
+
+      /** `Stabilization`: which terms to use. */
+      bool supg = true;
+      bool pspg = true;
+      bool lsic = true;
+
+      /** `Nonlinear solver` */
+      double       newton_tolerance          = 1e-9;
+      double       newton_relative_tolerance = 0.;
+      unsigned int newton_max_iterations     = 20;
+      bool         line_search               = true;
+
+      /** `Linear solver` */
+      enum class LinearSolver
+      {
+        gmres,
+        direct
+      };
+      enum class Preconditioner
+      {
+        ilu,
+        amg
+      };
+      LinearSolver   linear_solver         = LinearSolver::gmres;
+      Preconditioner preconditioner        = Preconditioner::ilu;
+      double         linear_tolerance      = 1e-6;
+      unsigned int   linear_max_iterations = 1000;
+      unsigned int   gmres_restart         = 200;
+      unsigned int   ilu_fill              = 1;
+      std::string    direct_solver_type    = "Amesos_Klu";
+      bool           verbose               = false;
+
+      /** Number of `Boundary condition N` subsections declared. */
+      static constexpr unsigned int max_boundary_conditions = 8;
+
+      /**
+       * Declares all subsections above (and `Mesh`, `Time stepping`) at the
+       * current level of @p prm. The defaults are dimension independent, so
+       * one declaration serves 2d and 3d.
+       */
+      static void
+      declare_parameters(ParameterHandler &prm);
+
+      /**
+       * Reads and validates the entries for dimension @p dim: every
+       * function is parsed once here, so a bad expression is an InputError
+       * naming its entry before any work is done.
+       */
+      void
+      parse_parameters(ParameterHandler  &prm,
+                       const unsigned int dim,
+                       const std::string &base_directory = "");
+    };
+  } // namespace fluid
+} // namespace ifem
+
+#endif

@@ -1,0 +1,154 @@
+#include <ifem/base/exceptions.h>
+#include <ifem/base/functions.h>
+#include <ifem/base/statistics.h>
+#include <ifem/fluid/fluid_problem.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <iomanip>
+#include <iostream>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    // Until the monitors land this is an empty class; the driver only
+    // holds a pointer to it.
+    template <int dim>
+    class Monitors
+    {};
+
+    template <int dim>
+    void
+    FluidProblem<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      NavierStokesParameters::declare_parameters(prm);
+      OutputParameters::declare_parameters(prm, "output-fluid");
+    }
+
+    template <int dim>
+    FluidProblem<dim>::FluidProblem(ParameterHandler &prm)
+        : prm(prm)
+    {
+      params.parse_parameters(prm, dim);
+      output.parse_parameters(prm);
+      ns = std::make_unique<NavierStokes<dim>>(MPI_COMM_WORLD, params);
+    }
+
+    template <int dim>
+    FluidProblem<dim>::~FluidProblem() = default;
+
+    template <int dim>
+    NavierStokes<dim> &
+    FluidProblem<dim>::solver()
+    {
+      return *ns;
+    }
+
+    template <int dim>
+    void
+    FluidProblem<dim>::record_step(const SolveInfo &info,
+                                   const double     wall_time)
+    {
+      statistics->add_value("time", ns->time());
+      statistics->add_value("step", ns->step_number());
+      statistics->add_value("newton_iterations", info.newton_iterations);
+      statistics->add_value("linear_iterations", info.linear_iterations);
+      statistics->add_value("wall_time", wall_time);
+      statistics->end_row();
+
+      if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cout << "step " << std::setw(5) << ns->step_number()
+                  << "  t = " << std::setw(10) << std::setprecision(6)
+                  << ns->time() << "  Newton " << std::setw(2)
+                  << info.newton_iterations << "  GMRES " << std::setw(4)
+                  << info.linear_iterations << "  |R| " << std::setprecision(3)
+                  << std::scientific << info.final_residual << std::defaultfloat
+                  << "  wall " << std::setprecision(3) << wall_time << " s"
+                  << std::endl;
+    }
+
+    template <int dim>
+    void
+    FluidProblem<dim>::run()
+    {
+      const MPI_Comm comm = MPI_COMM_WORLD;
+      Timer          total_timer(comm, true);
+      output.create_directory();
+      write_parameters(prm, output.file("parameters.prm"));
+      statistics
+        = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
+      PVDRecord record(output.file("solution.pvd"));
+
+      ns->make_mesh();
+      ns->setup();
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        std::cout << "fluid " << dim
+                  << "d: " << ns->get_triangulation().n_global_active_cells()
+                  << " cells, " << ns->get_dof_handler().n_dofs() << " DoFs, "
+                  << Utilities::MPI::n_mpi_processes(comm) << " rank(s)"
+                  << std::endl;
+
+      const auto write_fields = [&](const unsigned int index) {
+        if (output.write_fields)
+          ns->write_output(output.directory, index, record);
+      };
+
+      if (params.time.is_steady())
+        {
+          Timer     step_timer(comm, true);
+          SolveInfo info;
+          try
+            {
+              info = ns->solve_steady();
+            }
+          catch (const SolverFailure &)
+            {
+              write_fields(0);
+              throw;
+            }
+          record_step(info, step_timer.wall_time());
+          write_fields(0);
+        }
+      else
+        {
+          const unsigned int n_steps = params.time.n_steps();
+          if (output.interval > 0)
+            write_fields(0);
+          for (unsigned int step = 1; step <= n_steps; ++step)
+            {
+              Timer     step_timer(comm, true);
+              SolveInfo info;
+              try
+                {
+                  info = ns->advance();
+                }
+              catch (const SolverFailure &)
+                {
+                  write_fields(ns->step_number());
+                  throw;
+                }
+              record_step(info, step_timer.wall_time());
+              if ((output.interval > 0 && step % output.interval == 0)
+                  || (output.interval == 0 && step == n_steps))
+                write_fields(step);
+            }
+        }
+
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        std::cout << "total wall time " << total_timer.wall_time() << " s"
+                  << std::endl;
+      ns->get_timer().print_summary();
+    }
+
+    template class FluidProblem<2>;
+    template class FluidProblem<3>;
+
+    IFEM_REGISTER_PROBLEM(
+      "fluid",
+      "stabilized Q1Q1 incompressible Navier-Stokes (steady, "
+      "BDF1, BDF2)",
+      FluidProblem)
+  } // namespace fluid
+} // namespace ifem

@@ -1,0 +1,1039 @@
+#include <ifem/base/exceptions.h>
+#include <ifem/base/mesh.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/fluid/stabilization.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    namespace
+    {
+      // A dim-component function widened to dim + 1 components (the last,
+      // the pressure, zero) as interpolate_boundary_values() wants it.
+      template <int dim>
+      std::unique_ptr<Function<dim>>
+      velocity_function(const std::string &expr, const std::string &name)
+      {
+        std::string e = expr;
+        if (e.empty())
+          for (unsigned int d = 0; d < dim; ++d)
+            e += d == 0 ? "0" : "; 0";
+        // Parsed for its own count first so that the message names dim.
+        make_function<dim>(e, dim, name);
+        return make_function<dim>(e + "; 0", dim + 1, name);
+      }
+    } // namespace
+
+    template <int dim>
+    NavierStokes<dim>::NavierStokes(const MPI_Comm                comm,
+                                    const NavierStokesParameters &parameters)
+        : comm(comm)
+        , params(parameters)
+        , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+        , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+        , triangulation(comm,
+                        typename Triangulation<dim>::MeshSmoothing(
+                          Triangulation<dim>::smoothing_on_refinement
+                          | Triangulation<dim>::smoothing_on_coarsening))
+        , mapping(1)
+        , fe(FE_Q<dim>(1), dim, FE_Q<dim>(1), 1)
+        , dof_handler(triangulation)
+    {
+      // One function object per boundary condition, in the order of the
+      // parameters; the types without a function get a null entry.
+      for (const auto &bc : params.boundary_conditions)
+        {
+          using T = BoundaryCondition::Type;
+          if (bc.type == T::dirichlet)
+            boundary_functions.push_back(
+              velocity_function<dim>(bc.vector_function, bc.name + "Velocity"));
+          else if (bc.type == T::traction)
+            boundary_functions.push_back(
+              make_function<dim>(bc.vector_function.empty()
+                                   ? (dim == 2 ? "0;0" : "0;0;0")
+                                   : bc.vector_function,
+                                 dim,
+                                 bc.name + "Traction"));
+          else if (bc.type == T::pressure)
+            boundary_functions.push_back(
+              make_function<dim>(bc.pressure_function,
+                                 1,
+                                 bc.name + "Pressure"));
+          else
+            boundary_functions.push_back(nullptr);
+        }
+      if (!params.body_force.empty())
+        body_force
+          = make_function<dim>(params.body_force, dim, "Body force/Force");
+      if (!params.pressure_point.empty())
+        pressure_value = make_function<dim>(params.pressure_value,
+                                            1,
+                                            "Pressure reference/Value");
+    }
+
+    template <int dim>
+    NavierStokes<dim>::~NavierStokes()
+    {
+      dof_handler.clear();
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::make_mesh()
+    {
+      TimerOutput::Scope scope(timer, "mesh");
+      // p4est needs the periodic pairs on the coarse mesh, so the mesh is
+      // created unrefined and refined here.
+      MeshParameters coarse         = params.mesh;
+      coarse.global_refinements     = 0;
+      coarse.local_refinement_boxes = {};
+      create_mesh(triangulation, coarse);
+
+      std::vector<
+        GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>>
+        pairs;
+      for (const auto &bc : params.boundary_conditions)
+        if (bc.type == BoundaryCondition::Type::periodic)
+          GridTools::collect_periodic_faces(triangulation,
+                                            bc.ids[0],
+                                            bc.periodic_id,
+                                            bc.periodic_direction,
+                                            pairs);
+      if (!pairs.empty())
+        triangulation.add_periodicity(pairs);
+
+      const std::vector<types::boundary_id> existing
+        = triangulation.get_boundary_ids();
+      for (const auto &bc : params.boundary_conditions)
+        {
+          std::vector<types::boundary_id> ids = bc.ids;
+          if (bc.type == BoundaryCondition::Type::periodic)
+            ids.push_back(bc.periodic_id);
+          for (const auto id : ids)
+            if (std::find(existing.begin(), existing.end(), id)
+                == existing.end())
+              throw InputError(bc.name
+                               + "Boundary ids: the mesh has no "
+                                 "boundary id "
+                               + std::to_string(id));
+        }
+
+      triangulation.refine_global(params.mesh.global_refinements);
+      for (const auto &box : params.mesh.local_refinement_boxes)
+        {
+          if (box.lower.size() != dim)
+            throw InputError("Mesh/Local refinement boxes: a box of "
+                             "dimension "
+                             + std::to_string(box.lower.size()) + " in "
+                             + std::to_string(dim) + "d");
+          for (unsigned int level = 0; level < box.levels; ++level)
+            {
+              for (const auto &cell : triangulation.active_cell_iterators())
+                if (cell->is_locally_owned())
+                  {
+                    const Point<dim> c      = cell->center();
+                    bool             inside = true;
+                    for (unsigned int d = 0; d < dim; ++d)
+                      inside = inside && c[d] >= box.lower[d]
+                               && c[d] <= box.upper[d];
+                    if (inside)
+                      cell->set_refine_flag();
+                  }
+              triangulation.execute_coarsening_and_refinement();
+            }
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::setup_dofs()
+    {
+      TimerOutput::Scope scope(timer, "setup");
+      dof_handler.distribute_dofs(fe);
+      owned_dofs    = dof_handler.locally_owned_dofs();
+      relevant_dofs = DoFTools::extract_locally_relevant_dofs(dof_handler);
+
+      periodic_dof_faces.clear();
+      for (const auto &bc : params.boundary_conditions)
+        if (bc.type == BoundaryCondition::Type::periodic)
+          GridTools::collect_periodic_faces(dof_handler,
+                                            bc.ids[0],
+                                            bc.periodic_id,
+                                            bc.periodic_direction,
+                                            periodic_dof_faces);
+
+      make_constraints(current_time);
+
+      DynamicSparsityPattern dsp(relevant_dofs);
+      DoFTools::make_sparsity_pattern(dof_handler,
+                                      dsp,
+                                      zero_constraints,
+                                      false);
+      SparsityTools::distribute_sparsity_pattern(dsp,
+                                                 owned_dofs,
+                                                 comm,
+                                                 relevant_dofs);
+      system_matrix.reinit(owned_dofs, owned_dofs, dsp, comm);
+      system_rhs.reinit(owned_dofs, comm);
+      solution.reinit(owned_dofs, relevant_dofs, comm);
+      old_solution.reinit(owned_dofs, relevant_dofs, comm);
+      older_solution.reinit(owned_dofs, relevant_dofs, comm);
+      time_derivative.reinit(owned_dofs, relevant_dofs, comm);
+      has_external_force = false;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::make_constraints(const double t)
+    {
+      using T = BoundaryCondition::Type;
+      const FEValuesExtractors::Vector velocities(0);
+      const ComponentMask velocity_mask = fe.component_mask(velocities);
+
+      for (const bool homogeneous : {false, true})
+        {
+          AffineConstraints<double> &c
+            = homogeneous ? zero_constraints : constraints;
+          c.clear();
+          c.reinit(relevant_dofs);
+          DoFTools::make_hanging_node_constraints(dof_handler, c);
+          if (!periodic_dof_faces.empty())
+            DoFTools::make_periodicity_constraints<dim, dim>(periodic_dof_faces,
+                                                             c);
+          // No-slip first: a DoF already constrained keeps its first
+          // constraint, so walls win over an inflow profile at corners.
+          for (const auto &bc : params.boundary_conditions)
+            if (bc.type == T::noslip)
+              for (const auto id : bc.ids)
+                VectorTools::interpolate_boundary_values(
+                  mapping,
+                  dof_handler,
+                  id,
+                  Functions::ZeroFunction<dim>(dim + 1),
+                  c,
+                  velocity_mask);
+          for (unsigned int i = 0; i < params.boundary_conditions.size(); ++i)
+            {
+              const auto &bc = params.boundary_conditions[i];
+              if (bc.type != T::dirichlet)
+                continue;
+              boundary_functions[i]->set_time(t);
+              for (const auto id : bc.ids)
+                {
+                  if (homogeneous)
+                    VectorTools::interpolate_boundary_values(
+                      mapping,
+                      dof_handler,
+                      id,
+                      Functions::ZeroFunction<dim>(dim + 1),
+                      c,
+                      velocity_mask);
+                  else
+                    VectorTools::interpolate_boundary_values(
+                      mapping,
+                      dof_handler,
+                      id,
+                      *boundary_functions[i],
+                      c,
+                      velocity_mask);
+                }
+            }
+          std::set<types::boundary_id> slip_ids;
+          for (const auto &bc : params.boundary_conditions)
+            if (bc.type == T::slip)
+              slip_ids.insert(bc.ids.begin(), bc.ids.end());
+          if (!slip_ids.empty())
+            VectorTools::compute_no_normal_flux_constraints(dof_handler,
+                                                            0,
+                                                            slip_ids,
+                                                            c,
+                                                            mapping);
+
+          if (!params.pressure_point.empty())
+            {
+              Point<dim> p;
+              for (unsigned int d = 0; d < dim; ++d)
+                p[d] = params.pressure_point[d];
+              double value = 0;
+              if (!homogeneous)
+                {
+                  pressure_value->set_time(t);
+                  value = pressure_value->value(p);
+                }
+              bool found = false;
+              for (const auto &cell : dof_handler.active_cell_iterators())
+                if (!cell->is_artificial())
+                  for (const unsigned int v : cell->vertex_indices())
+                    if (cell->vertex(v).distance(p) < 1e-8 * cell->diameter())
+                      {
+                        const types::global_dof_index i
+                          = cell->vertex_dof_index(v, dim);
+                        found = true;
+                        if (c.can_store_line(i) && !c.is_constrained(i))
+                          {
+                            c.add_line(i);
+                            c.set_inhomogeneity(i, value);
+                          }
+                      }
+              if (Utilities::MPI::max(found ? 1 : 0, comm) == 0)
+                {
+                  std::ostringstream os;
+                  os << p;
+                  throw InputError("Pressure reference/Point = (" + os.str()
+                                   + ") is not a vertex of the mesh");
+                }
+            }
+          c.close();
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::setup()
+    {
+      current_time = 0;
+      current_step = 0;
+      setup_dofs();
+
+      std::string v = params.initial_velocity;
+      if (v.empty())
+        for (unsigned int d = 0; d < dim; ++d)
+          v += d == 0 ? "0" : "; 0";
+      const auto initial = make_function<dim>(v + ";" + params.initial_pressure,
+                                              dim + 1,
+                                              "Initial condition");
+      set_initial_condition(*initial);
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_initial_condition(const Function<dim> &initial)
+    {
+      TrilinosWrappers::MPI::Vector owned(owned_dofs, comm);
+      VectorTools::interpolate(mapping, dof_handler, initial, owned);
+      constraints.distribute(owned);
+      solution        = owned;
+      old_solution    = owned;
+      older_solution  = owned;
+      time_derivative = 0;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble(
+      const TrilinosWrappers::MPI::Vector &evaluation_point,
+      const bool                           assemble_matrix,
+      const TrilinosWrappers::MPI::Vector *stabilization_point)
+    {
+      TimerOutput::Scope scope(timer,
+                               assemble_matrix ? "assemble Jacobian"
+                                               : "assemble residual");
+      if (assemble_matrix)
+        system_matrix = 0;
+      system_rhs = 0;
+
+      const TrilinosWrappers::MPI::Vector &stab_point
+        = stabilization_point ? *stabilization_point : evaluation_point;
+
+      const QGauss<dim>     quadrature(2);
+      const QGauss<dim - 1> face_quadrature(2);
+      FEValues<dim>         fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients | update_hessians
+                                | update_quadrature_points | update_JxW_values);
+      FEFaceValues<dim>     fe_face_values(mapping,
+                                       fe,
+                                       face_quadrature,
+                                       update_values | update_normal_vectors
+                                         | update_quadrature_points
+                                         | update_JxW_values);
+
+      const unsigned int               dofs_per_cell = fe.n_dofs_per_cell();
+      const unsigned int               n_q           = quadrature.size();
+      const FEValuesExtractors::Vector velocities(0);
+      const FEValuesExtractors::Scalar pressure(dim);
+
+      FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
+      Vector<double>     cell_rhs(dofs_per_cell);
+      std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
+
+      std::vector<Tensor<1, dim>> u(n_q), u_old(n_q), u_older(n_q), u_stab(n_q);
+      std::vector<Tensor<2, dim>> grad_u(n_q);
+      std::vector<Tensor<1, dim>> lap_u(n_q);
+      std::vector<double>         p(n_q);
+      std::vector<Tensor<1, dim>> grad_p(n_q);
+      std::vector<Vector<double>> force_values(n_q, Vector<double>(dim + 1));
+
+      std::vector<Tensor<1, dim>> phi_u(dofs_per_cell);
+      std::vector<Tensor<2, dim>> grad_phi_u(dofs_per_cell);
+      std::vector<double>         div_phi_u(dofs_per_cell);
+      std::vector<Tensor<1, dim>> lap_phi_u(dofs_per_cell);
+      std::vector<double>         phi_p(dofs_per_cell);
+      std::vector<Tensor<1, dim>> grad_phi_p(dofs_per_cell);
+      std::vector<Tensor<1, dim>> scalar_grads;
+
+      const double rho       = params.density;
+      const double mu        = params.viscosity;
+      const double nu        = mu / rho;
+      const bool   transient = bdf[0] != 0.;
+      const double dt_tau    = transient ? bdf_dt : 0.;
+      const double a0        = transient ? bdf[0] / bdf_dt : 0.;
+      const double a1        = transient ? bdf[1] / bdf_dt : 0.;
+      const double a2        = transient ? bdf[2] / bdf_dt : 0.;
+
+      if (body_force)
+        body_force->set_time(current_time);
+      for (unsigned int i = 0; i < params.boundary_conditions.size(); ++i)
+        if (boundary_functions[i])
+          boundary_functions[i]->set_time(current_time);
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_matrix = 0;
+            cell_rhs    = 0;
+
+            fe_values[velocities].get_function_values(evaluation_point, u);
+            fe_values[velocities].get_function_gradients(evaluation_point,
+                                                         grad_u);
+            fe_values[velocities].get_function_laplacians(evaluation_point,
+                                                          lap_u);
+            fe_values[pressure].get_function_values(evaluation_point, p);
+            fe_values[pressure].get_function_gradients(evaluation_point,
+                                                       grad_p);
+            fe_values[velocities].get_function_values(stab_point, u_stab);
+            if (transient)
+              {
+                fe_values[velocities].get_function_values(old_solution, u_old);
+                fe_values[velocities].get_function_values(older_solution,
+                                                          u_older);
+              }
+            if (body_force)
+              body_force->vector_value_list(fe_values.get_quadrature_points(),
+                                            force_values);
+
+            const double diameter = cell->diameter();
+
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const double JxW = fe_values.JxW(q);
+                for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                  {
+                    phi_u[k]      = fe_values[velocities].value(k, q);
+                    grad_phi_u[k] = fe_values[velocities].gradient(k, q);
+                    div_phi_u[k]  = fe_values[velocities].divergence(k, q);
+                    const Tensor<3, dim> hess
+                      = fe_values[velocities].hessian(k, q);
+                    for (unsigned int c = 0; c < dim; ++c)
+                      lap_phi_u[k][c] = trace(hess[c]);
+                    phi_p[k]      = fe_values[pressure].value(k, q);
+                    grad_phi_p[k] = fe_values[pressure].gradient(k, q);
+                  }
+
+                // The element length in the flow direction from the scalar
+                // Q1 shape functions (those of the pressure component).
+                scalar_grads.clear();
+                for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                  if (fe.system_to_component_index(k).first == dim)
+                    scalar_grads.push_back(grad_phi_p[k]);
+                const double u_norm = u_stab[q].norm();
+                const double h
+                  = flow_direction_length(u_stab[q], scalar_grads, diameter);
+                const double tau   = tau_supg(u_norm, h, nu, dt_tau);
+                const double tau_s = params.supg ? tau : 0.;
+                const double tau_p = params.pspg ? tau : 0.;
+                const double tau_c
+                  = params.lsic ? rho * tau_lsic(u_norm, h, nu) : 0.;
+
+                Tensor<1, dim> f;
+                if (body_force)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    f[d] = force_values[q][d];
+
+                const Tensor<1, dim> u_t
+                  = transient ? a0 * u[q] + a1 * u_old[q] + a2 * u_older[q]
+                              : Tensor<1, dim>();
+                const Tensor<1, dim> advection = grad_u[q] * u[q];
+                const double         div_u     = trace(grad_u[q]);
+                // The strong momentum residual r_M.
+                const Tensor<1, dim> r_m
+                  = rho * (u_t + advection) - mu * lap_u[q] + grad_p[q] - f;
+
+                for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                  {
+                    const Tensor<1, dim> supg_test = grad_phi_u[i] * u[q];
+                    double               r         = 0;
+                    r += (rho * (u_t + advection) - f) * phi_u[i];
+                    r += mu * scalar_product(grad_u[q], grad_phi_u[i]);
+                    r -= p[q] * div_phi_u[i];
+                    r += phi_p[i] * div_u;
+                    r += tau_s * supg_test * r_m;
+                    r += tau_p / rho * grad_phi_p[i] * r_m;
+                    r += tau_c * div_u * div_phi_u[i];
+                    cell_rhs(i) -= r * JxW;
+
+                    if (!assemble_matrix)
+                      continue;
+                    for (unsigned int j = 0; j < dofs_per_cell; ++j)
+                      {
+                        // The linearized strong residual in direction j.
+                        const Tensor<1, dim> dr_m
+                          = rho
+                              * (a0 * phi_u[j] + grad_phi_u[j] * u[q]
+                                 + grad_u[q] * phi_u[j])
+                            - mu * lap_phi_u[j] + grad_phi_p[j];
+                        double a = 0;
+                        a += rho
+                             * (a0 * phi_u[j] + grad_phi_u[j] * u[q]
+                                + grad_u[q] * phi_u[j])
+                             * phi_u[i];
+                        a += mu * scalar_product(grad_phi_u[j], grad_phi_u[i]);
+                        a -= phi_p[j] * div_phi_u[i];
+                        a += phi_p[i] * div_phi_u[j];
+                        // SUPG: the test function (u.grad)v depends on u.
+                        a += tau_s
+                             * (supg_test * dr_m
+                                + (grad_phi_u[i] * phi_u[j]) * r_m);
+                        a += tau_p / rho * grad_phi_p[i] * dr_m;
+                        a += tau_c * div_phi_u[j] * div_phi_u[i];
+                        cell_matrix(i, j) += a * JxW;
+                      }
+                  }
+              }
+
+            // Traction and pressure boundaries: - (t, v)_Gamma.
+            for (const auto &face : cell->face_iterators())
+              if (face->at_boundary())
+                for (unsigned int b = 0; b < params.boundary_conditions.size();
+                     ++b)
+                  {
+                    const auto &bc = params.boundary_conditions[b];
+                    using T        = BoundaryCondition::Type;
+                    if ((bc.type != T::traction && bc.type != T::pressure)
+                        || std::find(bc.ids.begin(),
+                                     bc.ids.end(),
+                                     face->boundary_id())
+                             == bc.ids.end())
+                      continue;
+                    fe_face_values.reinit(cell, face);
+                    for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                      {
+                        const Point<dim> &x
+                          = fe_face_values.quadrature_point(q);
+                        Tensor<1, dim> t;
+                        if (bc.type == T::pressure)
+                          t = -boundary_functions[b]->value(x)
+                              * fe_face_values.normal_vector(q);
+                        else
+                          for (unsigned int d = 0; d < dim; ++d)
+                            t[d] = boundary_functions[b]->value(x, d);
+                        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                          cell_rhs(i)
+                            += t * fe_face_values[velocities].value(i, q)
+                               * fe_face_values.JxW(q);
+                      }
+                  }
+
+            cell->get_dof_indices(dof_indices);
+            if (assemble_matrix)
+              zero_constraints.distribute_local_to_global(cell_matrix,
+                                                          cell_rhs,
+                                                          dof_indices,
+                                                          system_matrix,
+                                                          system_rhs);
+            else
+              zero_constraints.distribute_local_to_global(cell_rhs,
+                                                          dof_indices,
+                                                          system_rhs);
+          }
+
+      if (assemble_matrix)
+        system_matrix.compress(VectorOperation::add);
+      system_rhs.compress(VectorOperation::add);
+      if (has_external_force)
+        system_rhs += external_force;
+    }
+
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::solve_linear(TrilinosWrappers::MPI::Vector       &update,
+                                    const TrilinosWrappers::MPI::Vector &rhs)
+    {
+      TimerOutput::Scope scope(timer, "linear solve");
+      update   = 0;
+      using LS = NavierStokesParameters::LinearSolver;
+      if (params.linear_solver == LS::direct)
+        {
+          SolverControl                                  control(1, 0);
+          TrilinosWrappers::SolverDirect::AdditionalData data(
+            false,
+            params.direct_solver_type);
+          TrilinosWrappers::SolverDirect solver(control, data);
+          solver.solve(system_matrix, update, rhs);
+          return 0;
+        }
+
+      SolverControl control(params.linear_max_iterations,
+                            std::max(params.linear_tolerance * rhs.l2_norm(),
+                                     1e-15));
+      SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
+        control,
+        typename SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
+          params.gmres_restart));
+      try
+        {
+          if (params.preconditioner
+              == NavierStokesParameters::Preconditioner::amg)
+            {
+              TrilinosWrappers::PreconditionAMG                 amg;
+              TrilinosWrappers::PreconditionAMG::AdditionalData data;
+              data.elliptic              = false;
+              data.higher_order_elements = false;
+              data.n_cycles              = 1;
+              data.smoother_sweeps       = 2;
+              data.aggregation_threshold = 1e-4;
+              data.smoother_type         = "ILU";
+              data.coarse_type           = "Amesos-KLU";
+              std::vector<std::vector<bool>> constant_modes;
+              DoFTools::extract_constant_modes(dof_handler,
+                                               ComponentMask(dim + 1, true),
+                                               constant_modes);
+              data.constant_modes = constant_modes;
+              amg.initialize(system_matrix, data);
+              gmres.solve(system_matrix, update, rhs, amg);
+            }
+          else
+            {
+              TrilinosWrappers::PreconditionILU ilu;
+              TrilinosWrappers::PreconditionILU::AdditionalData
+                data(params.ilu_fill, 1e-12, 1.0, 0);
+              ilu.initialize(system_matrix, data);
+              gmres.solve(system_matrix, update, rhs, ilu);
+            }
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          // An inexact Newton step is still a descent direction most of
+          // the time; the line search and the Newton test decide.
+          pcout << "    (GMRES did not reach its tolerance in "
+                << control.last_step() << " iterations)" << std::endl;
+        }
+      return control.last_step();
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::newton(const std::string &what)
+    {
+      SolveInfo                     info;
+      TrilinosWrappers::MPI::Vector present(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector update(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector trial(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector ghosted(owned_dofs, relevant_dofs, comm);
+
+      present = solution;
+      constraints.distribute(present);
+      solution = present;
+
+      assemble(solution, true);
+      double residual       = system_rhs.l2_norm();
+      info.initial_residual = residual;
+      const double tolerance
+        = std::max(params.newton_tolerance,
+                   params.newton_relative_tolerance * residual);
+      if (params.verbose)
+        pcout << "    Newton 0: residual " << residual << std::endl;
+
+      while (residual > tolerance || !std::isfinite(residual))
+        {
+          if (info.newton_iterations >= params.newton_max_iterations
+              || !std::isfinite(residual))
+            {
+              std::ostringstream os;
+              os << what << ": Newton did not converge in "
+                 << info.newton_iterations << " iterations (residual "
+                 << residual << ", tolerance " << tolerance
+                 << "). Try a smaller time step, a ramp of the boundary "
+                    "data, or more Nonlinear solver/Max iterations.";
+              throw SolverFailure(os.str());
+            }
+          if (info.newton_iterations > 0)
+            assemble(solution, true);
+          info.linear_iterations += solve_linear(update, system_rhs);
+          zero_constraints.distribute(update);
+
+          double alpha        = 1.;
+          double new_residual = 0;
+          for (unsigned int ls = 0;; ++ls)
+            {
+              trial = present;
+              trial.add(alpha, update);
+              ghosted = trial;
+              assemble(ghosted, false);
+              new_residual = system_rhs.l2_norm();
+              if (!params.line_search
+                  || new_residual < (1. - 1e-4 * alpha) * residual || ls >= 8)
+                break;
+              alpha *= 0.5;
+            }
+          present  = trial;
+          solution = present;
+          residual = new_residual;
+          ++info.newton_iterations;
+          if (params.verbose)
+            pcout << "    Newton " << info.newton_iterations << ": residual "
+                  << residual << ", step " << alpha << std::endl;
+        }
+      info.final_residual = residual;
+      return info;
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::solve_steady()
+    {
+      bdf    = {{0., 0., 0.}};
+      bdf_dt = 0;
+      make_constraints(current_time);
+      const SolveInfo info = newton("steady solve");
+      time_derivative      = 0;
+      return info;
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::advance()
+    {
+      if (params.time.is_steady())
+        throw InputError("Time stepping/Scheme = steady: NavierStokes::"
+                         "advance() needs bdf1 or bdf2");
+      const TrilinosWrappers::MPI::Vector last_old   = old_solution;
+      const TrilinosWrappers::MPI::Vector last_older = older_solution;
+      older_solution                                 = old_solution;
+      old_solution                                   = solution;
+      ++current_step;
+      current_time += params.time.dt;
+      bdf    = params.time.bdf_coefficients(current_step);
+      bdf_dt = params.time.dt;
+      make_constraints(current_time);
+      try
+        {
+          const SolveInfo info
+            = newton("time step " + std::to_string(current_step)
+                     + " (t = " + Utilities::to_string(current_time) + ")");
+          TrilinosWrappers::MPI::Vector dudt(owned_dofs, comm),
+            tmp(owned_dofs, comm);
+          dudt = solution;
+          dudt *= bdf[0] / bdf_dt;
+          tmp = old_solution;
+          dudt.add(bdf[1] / bdf_dt, tmp);
+          tmp = older_solution;
+          dudt.add(bdf[2] / bdf_dt, tmp);
+          time_derivative = dudt;
+          return info;
+        }
+      catch (const SolverFailure &)
+        {
+          // Back to the last good state, so the caller can write it.
+          solution       = old_solution;
+          old_solution   = last_old;
+          older_solution = last_older;
+          --current_step;
+          current_time -= params.time.dt;
+          make_constraints(current_time);
+          throw;
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::refine_flagged_cells()
+    {
+      TimerOutput::Scope scope(timer, "refine");
+      parallel::distributed::SolutionTransfer<dim,
+                                              TrilinosWrappers::MPI::Vector>
+                                                         transfer(dof_handler);
+      std::vector<const TrilinosWrappers::MPI::Vector *> in
+        = {&solution, &old_solution, &older_solution, &time_derivative};
+      triangulation.prepare_coarsening_and_refinement();
+      transfer.prepare_for_coarsening_and_refinement(in);
+      triangulation.execute_coarsening_and_refinement();
+      // The old vectors were packed during the refinement; setup_dofs()
+      // may now reset them.
+      setup_dofs();
+      std::vector<TrilinosWrappers::MPI::Vector> out(
+        4,
+        TrilinosWrappers::MPI::Vector(owned_dofs, comm));
+      std::vector<TrilinosWrappers::MPI::Vector *> out_ptr
+        = {&out[0], &out[1], &out[2], &out[3]};
+      transfer.interpolate(out_ptr);
+      for (auto &v : out)
+        zero_constraints.distribute(v);
+      constraints.distribute(out[0]);
+      solution        = out[0];
+      old_solution    = out[1];
+      older_solution  = out[2];
+      time_derivative = out[3];
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_external_force(
+      const TrilinosWrappers::MPI::Vector &force)
+    {
+      external_force.reinit(owned_dofs, comm);
+      // Pressure entries are not forces; zero them.
+      TrilinosWrappers::MPI::Vector f(owned_dofs, comm);
+      f = force;
+      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(indices);
+            for (unsigned int k = 0; k < indices.size(); ++k)
+              if (fe.system_to_component_index(k).first == dim
+                  && owned_dofs.is_element(indices[k]))
+                f[indices[k]] = 0;
+          }
+      f.compress(VectorOperation::insert);
+      // Condense: forces on constrained DoFs move to their masters (which
+      // may live on another rank), Dirichlet rows carry none. Each DoF is
+      // handled by its owner only, so every force is counted once.
+      std::vector<types::global_dof_index> one(1);
+      Vector<double>                       value(1);
+      for (const auto i : owned_dofs)
+        {
+          one[0]   = i;
+          value[0] = f[i];
+          if (value[0] != 0.)
+            zero_constraints.distribute_local_to_global(value,
+                                                        one,
+                                                        external_force);
+        }
+      external_force.compress(VectorOperation::add);
+      has_external_force = true;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::clear_external_force()
+    {
+      has_external_force = false;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_body_force(std::shared_ptr<Function<dim>> force)
+    {
+      if (force && force->n_components != dim && force->n_components != dim + 1)
+        throw InputError("NavierStokes::set_body_force: the function has "
+                         + std::to_string(force->n_components)
+                         + " components, expected " + std::to_string(dim));
+      body_force = force;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::write_output(const std::string &directory,
+                                    const unsigned int index,
+                                    PVDRecord         &record) const
+    {
+      TimerOutput::Scope       scope(timer, "output");
+      std::vector<std::string> names(dim, "velocity");
+      names.emplace_back("pressure");
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(
+          dim,
+          DataComponentInterpretation::component_is_part_of_vector);
+      interpretation.push_back(
+        DataComponentInterpretation::component_is_scalar);
+
+      DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      data_out.add_data_vector(solution,
+                               names,
+                               DataOut<dim>::type_dof_data,
+                               interpretation);
+      Vector<float> subdomain(triangulation.n_active_cells());
+      for (unsigned int i = 0; i < subdomain.size(); ++i)
+        subdomain(i) = triangulation.locally_owned_subdomain();
+      data_out.add_data_vector(subdomain, "subdomain");
+      data_out.build_patches(mapping);
+      const std::string name
+        = data_out.write_vtu_with_pvtu_record(directory + "/",
+                                              "solution",
+                                              index,
+                                              comm,
+                                              4);
+      record.add(current_time, name);
+    }
+
+    template <int dim>
+    parallel::distributed::Triangulation<dim> &
+    NavierStokes<dim>::get_triangulation()
+    {
+      return triangulation;
+    }
+    template <int dim>
+    const parallel::distributed::Triangulation<dim> &
+    NavierStokes<dim>::get_triangulation() const
+    {
+      return triangulation;
+    }
+    template <int dim>
+    const DoFHandler<dim> &
+    NavierStokes<dim>::get_dof_handler() const
+    {
+      return dof_handler;
+    }
+    template <int dim>
+    const FESystem<dim> &
+    NavierStokes<dim>::get_fe() const
+    {
+      return fe;
+    }
+    template <int dim>
+    const Mapping<dim> &
+    NavierStokes<dim>::get_mapping() const
+    {
+      return mapping;
+    }
+    template <int dim>
+    const AffineConstraints<double> &
+    NavierStokes<dim>::get_constraints() const
+    {
+      return constraints;
+    }
+    template <int dim>
+    const AffineConstraints<double> &
+    NavierStokes<dim>::get_zero_constraints() const
+    {
+      return zero_constraints;
+    }
+    template <int dim>
+    const IndexSet &
+    NavierStokes<dim>::locally_owned_dofs() const
+    {
+      return owned_dofs;
+    }
+    template <int dim>
+    const IndexSet &
+    NavierStokes<dim>::locally_relevant_dofs() const
+    {
+      return relevant_dofs;
+    }
+    template <int dim>
+    const TrilinosWrappers::MPI::Vector &
+    NavierStokes<dim>::get_solution() const
+    {
+      return solution;
+    }
+    template <int dim>
+    const TrilinosWrappers::MPI::Vector &
+    NavierStokes<dim>::get_time_derivative() const
+    {
+      return time_derivative;
+    }
+    template <int dim>
+    void
+    NavierStokes<dim>::set_solution(const TrilinosWrappers::MPI::Vector &s)
+    {
+      TrilinosWrappers::MPI::Vector owned(owned_dofs, comm);
+      owned    = s;
+      solution = owned;
+    }
+    template <int dim>
+    void
+    NavierStokes<dim>::set_old_solutions(
+      const TrilinosWrappers::MPI::Vector &old_s,
+      const TrilinosWrappers::MPI::Vector &older_s)
+    {
+      TrilinosWrappers::MPI::Vector owned(owned_dofs, comm);
+      owned          = old_s;
+      old_solution   = owned;
+      owned          = older_s;
+      older_solution = owned;
+    }
+    template <int dim>
+    void
+    NavierStokes<dim>::set_time_discretization(const std::array<double, 3> &b,
+                                               const double                 dt)
+    {
+      bdf    = b;
+      bdf_dt = dt;
+    }
+    template <int dim>
+    double
+    NavierStokes<dim>::time() const
+    {
+      return current_time;
+    }
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::step_number() const
+    {
+      return current_step;
+    }
+    template <int dim>
+    double
+    NavierStokes<dim>::density() const
+    {
+      return params.density;
+    }
+    template <int dim>
+    double
+    NavierStokes<dim>::viscosity() const
+    {
+      return params.viscosity;
+    }
+    template <int dim>
+    const NavierStokesParameters &
+    NavierStokes<dim>::get_parameters() const
+    {
+      return params;
+    }
+    template <int dim>
+    TimerOutput &
+    NavierStokes<dim>::get_timer()
+    {
+      return timer;
+    }
+    template <int dim>
+    const TrilinosWrappers::SparseMatrix &
+    NavierStokes<dim>::get_system_matrix() const
+    {
+      return system_matrix;
+    }
+    template <int dim>
+    const TrilinosWrappers::MPI::Vector &
+    NavierStokes<dim>::get_system_rhs() const
+    {
+      return system_rhs;
+    }
+
+    template class NavierStokes<2>;
+    template class NavierStokes<3>;
+  } // namespace fluid
+} // namespace ifem

@@ -1,0 +1,371 @@
+#include <ifem/base/exceptions.h>
+#include <ifem/base/functions.h>
+#include <ifem/fluid/parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+#include <set>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    namespace
+    {
+      // Parses a function once for its dimension so that a bad expression is
+      // reported with its entry before any work.
+      void
+      check_function(const std::string &expr,
+                     const unsigned int n_components,
+                     const unsigned int dim,
+                     const std::string &name)
+      {
+        if (dim == 2)
+          make_function<2>(expr, n_components, name);
+        else
+          make_function<3>(expr, n_components, name);
+      }
+    } // namespace
+
+    void
+    NavierStokesParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Physical properties");
+      prm.declare_entry("Density",
+                        "1",
+                        Patterns::Double(0.),
+                        "Fluid density rho.");
+      prm.declare_entry("Viscosity",
+                        "0.01",
+                        Patterns::Double(0.),
+                        "Dynamic viscosity mu (the kinematic viscosity is "
+                        "mu/rho).");
+      prm.leave_subsection();
+
+      TimeStepping::declare_parameters(prm);
+
+      prm.enter_subsection("Mesh");
+      MeshParameters::declare_parameters(prm);
+      prm.leave_subsection();
+
+      prm.enter_subsection("Boundary conditions");
+      for (unsigned int i = 0; i < max_boundary_conditions; ++i)
+        {
+          prm.enter_subsection("Boundary condition " + std::to_string(i));
+          prm.declare_entry("Boundary ids",
+                            "",
+                            Patterns::List(Patterns::Integer(0, 254)),
+                            "Comma-separated boundary ids this condition "
+                            "applies to (empty: the condition is unused).");
+          prm.declare_entry(
+            "Type",
+            "do-nothing",
+            Patterns::Selection(
+              "noslip|dirichlet|slip|do-nothing|traction|pressure|periodic"),
+            "noslip: u = 0; dirichlet: u = Velocity; slip: u.n = 0; "
+            "do-nothing: mu grad(u) n - p n = 0; traction: mu grad(u) n - "
+            "p n = Traction; pressure: mu grad(u) n - p n = -Pressure n; "
+            "periodic: identified with Periodic boundary id.");
+          prm.declare_entry("Velocity",
+                            "",
+                            Patterns::Anything(),
+                            "Dirichlet velocity, dim ';'-separated "
+                            "expressions in x, y, (z), t (empty: zero).");
+          prm.declare_entry("Traction",
+                            "",
+                            Patterns::Anything(),
+                            "Traction vector, dim ';'-separated expressions "
+                            "in x, y, (z), t (empty: zero).");
+          prm.declare_entry("Pressure",
+                            "0",
+                            Patterns::Anything(),
+                            "Pressure P(x, t) of the 'pressure' type, e.g. a "
+                            "time-periodic 1 + 0.5*sin(2*pi*t).");
+          prm.declare_entry("Periodic boundary id",
+                            "0",
+                            Patterns::Integer(0, 254),
+                            "The partner boundary of a periodic pair.");
+          prm.declare_entry("Periodic direction",
+                            "0",
+                            Patterns::Integer(0, 2),
+                            "The coordinate direction of the periodic "
+                            "translation.");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Pressure reference");
+      prm.declare_entry("Point",
+                        "",
+                        Patterns::Anything(),
+                        "A mesh vertex 'x, y[, z]' where the pressure is "
+                        "fixed (needed if the velocity is prescribed on the "
+                        "whole boundary); empty: none.");
+      prm.declare_entry("Value",
+                        "0",
+                        Patterns::Anything(),
+                        "The pressure there, a function of x, y, (z), t.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Body force");
+      prm.declare_entry("Force",
+                        "",
+                        Patterns::Anything(),
+                        "Force per unit volume, dim ';'-separated "
+                        "expressions in x, y, (z), t (empty: none).");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Initial condition");
+      prm.declare_entry("Velocity",
+                        "",
+                        Patterns::Anything(),
+                        "dim ';'-separated expressions (empty: zero).");
+      prm.declare_entry("Pressure", "0", Patterns::Anything(), "");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Stabilization");
+      prm.declare_entry("SUPG", "true", Patterns::Bool(), "");
+      prm.declare_entry("PSPG",
+                        "true",
+                        Patterns::Bool(),
+                        "Without PSPG, Q1Q1 is not inf-sup stable.");
+      prm.declare_entry("LSIC", "true", Patterns::Bool(), "");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Nonlinear solver");
+      prm.declare_entry("Tolerance",
+                        "1e-9",
+                        Patterns::Double(0.),
+                        "Newton stops when the l2 norm of the residual is "
+                        "below this ...");
+      prm.declare_entry("Relative tolerance",
+                        "0",
+                        Patterns::Double(0., 1.),
+                        "... or below this times the first residual of the "
+                        "step.");
+      prm.declare_entry("Max iterations", "20", Patterns::Integer(1), "");
+      prm.declare_entry("Line search",
+                        "true",
+                        Patterns::Bool(),
+                        "Backtracking (halving) line search on the residual "
+                        "norm.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Linear solver");
+      prm.declare_entry("Method",
+                        "gmres",
+                        Patterns::Selection("gmres|direct"),
+                        "gmres (preconditioned) or direct (Amesos).");
+      prm.declare_entry("Preconditioner",
+                        "ilu",
+                        Patterns::Selection("ilu|amg"),
+                        "Trilinos Ifpack ILU or ML AMG of the monolithic "
+                        "Jacobian.");
+      prm.declare_entry("Tolerance",
+                        "1e-6",
+                        Patterns::Double(0., 1.),
+                        "GMRES stops at this residual relative to the "
+                        "right-hand side.");
+      prm.declare_entry("Max iterations", "1000", Patterns::Integer(1), "");
+      prm.declare_entry("GMRES restart", "200", Patterns::Integer(10), "");
+      prm.declare_entry("ILU fill", "1", Patterns::Integer(0, 10), "");
+      prm.declare_entry("Direct solver",
+                        "Amesos_Klu",
+                        Patterns::Selection(
+                          "Amesos_Klu|Amesos_Mumps|Amesos_Umfpack|"
+                          "Amesos_Superludist"),
+                        "The Amesos solver of Method = direct.");
+      prm.declare_entry("Verbose",
+                        "false",
+                        Patterns::Bool(),
+                        "Print every Newton iteration.");
+      prm.leave_subsection();
+    }
+
+    void
+    NavierStokesParameters::parse_parameters(ParameterHandler  &prm,
+                                             const unsigned int dim,
+                                             const std::string &base_directory)
+    {
+      prm.enter_subsection("Physical properties");
+      density   = prm.get_double("Density");
+      viscosity = prm.get_double("Viscosity");
+      prm.leave_subsection();
+      if (!(density > 0))
+        throw InputError("Physical properties/Density must be positive");
+      if (!(viscosity > 0))
+        throw InputError("Physical properties/Viscosity must be positive");
+
+      time.parse_parameters(prm);
+
+      prm.enter_subsection("Mesh");
+      mesh.parse_parameters(prm, base_directory);
+      prm.leave_subsection();
+
+      boundary_conditions.clear();
+      std::set<types::boundary_id> used_ids;
+      prm.enter_subsection("Boundary conditions");
+      for (unsigned int i = 0; i < max_boundary_conditions; ++i)
+        {
+          const std::string sub  = "Boundary condition " + std::to_string(i);
+          const std::string path = "Boundary conditions/" + sub + "/";
+          prm.enter_subsection(sub);
+          BoundaryCondition bc;
+          bc.name = path;
+          for (const auto &s :
+               Utilities::split_string_list(prm.get("Boundary ids")))
+            bc.ids.push_back(Utilities::string_to_int(s));
+          const std::string type = prm.get("Type");
+          using T                = BoundaryCondition::Type;
+          bc.type                = type == "noslip"      ? T::noslip
+                                   : type == "dirichlet" ? T::dirichlet
+                                   : type == "slip"      ? T::slip
+                                   : type == "traction"  ? T::traction
+                                   : type == "pressure"  ? T::pressure
+                                   : type == "periodic"  ? T::periodic
+                                                         : T::do_nothing;
+          if (bc.type == T::dirichlet)
+            bc.vector_function = prm.get("Velocity");
+          if (bc.type == T::traction)
+            bc.vector_function = prm.get("Traction");
+          bc.pressure_function  = prm.get("Pressure");
+          bc.periodic_id        = prm.get_integer("Periodic boundary id");
+          bc.periodic_direction = prm.get_integer("Periodic direction");
+          prm.leave_subsection();
+
+          if (bc.ids.empty())
+            {
+              if (type != "do-nothing")
+                {
+                  prm.leave_subsection();
+                  throw InputError(path
+                                   + "Boundary ids is empty, but the "
+                                     "Type is '"
+                                   + type + "'");
+                }
+              continue;
+            }
+          for (const auto id : bc.ids)
+            if (!used_ids.insert(id).second)
+              {
+                prm.leave_subsection();
+                throw InputError(path + "Boundary ids: boundary id "
+                                 + std::to_string(id)
+                                 + " has more than one boundary condition");
+              }
+          if (bc.type == T::periodic)
+            {
+              if (bc.periodic_direction >= dim)
+                {
+                  prm.leave_subsection();
+                  throw InputError(path + "Periodic direction "
+                                   + std::to_string(bc.periodic_direction)
+                                   + " is not a direction in "
+                                   + std::to_string(dim) + "d");
+                }
+              if (bc.ids.size() != 1)
+                {
+                  prm.leave_subsection();
+                  throw InputError(path
+                                   + "Boundary ids: a periodic pair "
+                                     "names exactly one id");
+                }
+              if (!used_ids.insert(bc.periodic_id).second)
+                {
+                  prm.leave_subsection();
+                  throw InputError(path + "Periodic boundary id "
+                                   + std::to_string(bc.periodic_id)
+                                   + " has more than one boundary condition");
+                }
+            }
+          try
+            {
+              if (!bc.vector_function.empty())
+                check_function(
+                  bc.vector_function,
+                  dim,
+                  dim,
+                  path + (bc.type == T::dirichlet ? "Velocity" : "Traction"));
+              if (bc.type == T::pressure)
+                check_function(bc.pressure_function, 1, dim, path + "Pressure");
+            }
+          catch (...)
+            {
+              prm.leave_subsection();
+              throw;
+            }
+          boundary_conditions.push_back(bc);
+        }
+      prm.leave_subsection();
+
+      prm.enter_subsection("Pressure reference");
+      {
+        const std::string p = prm.get("Point");
+        pressure_value      = prm.get("Value");
+        prm.leave_subsection();
+        pressure_point.clear();
+        if (!p.empty())
+          {
+            try
+              {
+                pressure_point = Utilities::string_to_double(
+                  Utilities::split_string_list(p, ','));
+              }
+            catch (...)
+              {
+                throw InputError("Pressure reference/Point = '" + p
+                                 + "' is not a list of numbers");
+              }
+            if (pressure_point.size() != dim)
+              throw InputError("Pressure reference/Point = '" + p
+                               + "' must have " + std::to_string(dim)
+                               + " coordinates");
+            check_function(pressure_value, 1, dim, "Pressure reference/Value");
+          }
+      }
+
+      prm.enter_subsection("Body force");
+      body_force = prm.get("Force");
+      prm.leave_subsection();
+      if (!body_force.empty())
+        check_function(body_force, dim, dim, "Body force/Force");
+
+      prm.enter_subsection("Initial condition");
+      initial_velocity = prm.get("Velocity");
+      initial_pressure = prm.get("Pressure");
+      prm.leave_subsection();
+      if (!initial_velocity.empty())
+        check_function(initial_velocity,
+                       dim,
+                       dim,
+                       "Initial condition/Velocity");
+      check_function(initial_pressure, 1, dim, "Initial condition/Pressure");
+
+      prm.enter_subsection("Stabilization");
+      supg = prm.get_bool("SUPG");
+      pspg = prm.get_bool("PSPG");
+      lsic = prm.get_bool("LSIC");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Nonlinear solver");
+      newton_tolerance          = prm.get_double("Tolerance");
+      newton_relative_tolerance = prm.get_double("Relative tolerance");
+      newton_max_iterations     = prm.get_integer("Max iterations");
+      line_search               = prm.get_bool("Line search");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Linear solver");
+      linear_solver  = prm.get("Method") == "direct" ? LinearSolver::direct
+                                                     : LinearSolver::gmres;
+      preconditioner = prm.get("Preconditioner") == "amg" ? Preconditioner::amg
+                                                          : Preconditioner::ilu;
+      linear_tolerance      = prm.get_double("Tolerance");
+      linear_max_iterations = prm.get_integer("Max iterations");
+      gmres_restart         = prm.get_integer("GMRES restart");
+      ilu_fill              = prm.get_integer("ILU fill");
+      direct_solver_type    = prm.get("Direct solver");
+      verbose               = prm.get_bool("Verbose");
+      prm.leave_subsection();
+    }
+  } // namespace fluid
+} // namespace ifem
