@@ -23,6 +23,12 @@
 //    (y - y_j)(y_j + h - y) on [y_j, y_j + h] (the Q1 interpolation error of
 //    a quadratic), v = 0. Points on a vertex, on the boundary, in a cell.
 // 4. A line probe file with columns x,y,u,v,p and the same values.
+// 5. Couette flow u = (gamma y, 0), p = p0 (an exact Navier-Stokes solution
+//    in Q1) on a mesh refined twice next to the wall (hanging nodes on the
+//    wall and in the fluid), away from the corners: both methods give the
+//    exact force L (mu gamma, -p0). The corner terms of w cancel (same cell
+//    height at both ends, constant stress), so this holds only if w is
+//    conforming at the hanging nodes.
 // Run on 1 and 2 ranks with the same stored output.
 #include <ifem/base/statistics.h>
 #include <ifem/fluid/monitors.h>
@@ -166,6 +172,10 @@ main(int argc, char **argv)
       DoFHandler<2>     dof_handler(tria);
       dof_handler.distribute_dofs(fe);
       const MappingQ<2> mapping(1);
+      ifem_tests::check("every rank owns cells",
+                        Utilities::MPI::min(tria.n_locally_owned_active_cells(),
+                                            MPI_COMM_WORLD)
+                          > 0);
 
       const auto solution  = interpolate(mapping, dof_handler, poiseuille);
       const auto dudt      = interpolate(mapping, dof_handler, acceleration);
@@ -336,6 +346,60 @@ main(int argc, char **argv)
             }
         }
     }
+
+  // Couette flow on a locally refined mesh
+  {
+    const double                         gamma = 0.8, p0 = 0.35;
+    const FunctionFromFunctionObjects<2> couette(
+      {[&](const Point<2> &x) { return gamma * x[1]; },
+       [](const Point<2> &) { return 0.; },
+       [&](const Point<2> &) { return p0; }});
+    parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
+    GridGenerator::subdivided_hyper_rectangle(tria,
+                                              {2, 1},
+                                              Point<2>(0, 0),
+                                              Point<2>(L, H),
+                                              true);
+    tria.refine_global(3);
+    for (unsigned int cycle = 0; cycle < 2; ++cycle)
+      {
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->center()[0] > 0.5
+              && cell->center()[0] < 1.3 && cell->center()[1] < 0.3)
+            cell->set_refine_flag();
+        tria.execute_coarsening_and_refinement();
+      }
+    const FESystem<2> fe(FE_Q<2>(1), 2, FE_Q<2>(1), 1);
+    DoFHandler<2>     dof_handler(tria);
+    dof_handler.distribute_dofs(fe);
+    const MappingQ<2> mapping(2);
+    ifem_tests::check("the mesh has hanging nodes", tria.has_hanging_nodes());
+    const auto solution = interpolate(mapping, dof_handler, couette);
+    out << "Couette on a locally refined mesh (" << tria.n_global_active_cells()
+        << " cells): exact force " << L * mu * gamma << ", " << -L * p0 << "\n";
+    for (const auto *monitors : {&variational, &surface})
+      {
+        monitors
+          ->evaluate(mapping, dof_handler, solution, nullptr, rho, mu, stats);
+        stats.end_row();
+        const std::string name
+          = monitors == &variational ? "variational" : "surface";
+        ifem_tests::check_close("Couette " + name + " drag",
+                                stats.last_value("drag"),
+                                L * mu * gamma,
+                                tol);
+        ifem_tests::check_close("Couette " + name + " lift",
+                                stats.last_value("lift"),
+                                -L * p0,
+                                tol);
+        ifem_tests::check_close("Couette a_u",
+                                stats.last_value("a_u"),
+                                gamma * 0.7,
+                                tol);
+        out << "  " << name << ": drag " << stats.last_value("drag")
+            << ", lift " << stats.last_value("lift") << "\n";
+      }
+  }
 
   if (root)
     {
