@@ -5,6 +5,9 @@
 #      captured stdout) with it by numdiff, relative/absolute tolerances
 #      NUMDIFF_REL / NUMDIFF_ABS.
 #   EXPECT_FAILURE=regex turns it into a test of bad input.
+# The command arrives with its list separators escaped (\;) so that it
+# survives add_test(); turn it back into a list.
+string(REPLACE "\\;" ";" TEST_COMMAND "${TEST_COMMAND}")
 file(REMOVE_RECURSE ${TEST_DIR})
 file(MAKE_DIRECTORY ${TEST_DIR})
 execute_process(COMMAND ${TEST_COMMAND}

@@ -51,10 +51,10 @@ namespace ifem
         , params(parameters)
         , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
         , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+        // p4est balances the mesh 2:1 itself; deal.II's smoothing on top of
+        // it only needs the vertex level difference.
         , triangulation(comm,
-                        typename Triangulation<dim>::MeshSmoothing(
-                          Triangulation<dim>::smoothing_on_refinement
-                          | Triangulation<dim>::smoothing_on_coarsening))
+                        Triangulation<dim>::limit_level_difference_at_vertices)
         , mapping(1)
         , fe(FE_Q<dim>(1), dim, FE_Q<dim>(1), 1)
         , dof_handler(triangulation)
