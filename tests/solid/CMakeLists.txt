@@ -1,1 +1,23 @@
 ifem_add_test(NAME solid_materials SOURCE materials.cc COMPONENTS solid)
+
+# .prm runs through a runner linked with base + solid only (same registry
+# and exit codes as build/ifem); --check compares statistics.csv columns of
+# the last row with an expected value.
+# CSM1/CSM2 (Turek & Hron 2006): published ux(A), uy(A), 1 % bands.
+ifem_add_test(NAME solid_csm1 SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+       --check A_ux=-7.187e-3:0.072e-3 --check A_uy=-66.10e-3:0.66e-3)
+ifem_add_test(NAME solid_csm2 SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm2.prm
+       --check A_ux=-0.469e-3:0.0047e-3 --check A_uy=-16.97e-3:0.17e-3)
+# Cook's membrane, coarse (8 x 8 Q2): a regression of this code's own
+# converged plane-strain result (see doc/solid.md for the gap to the
+# published 14.33 mm).
+ifem_add_test(NAME solid_cook_coarse SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
+       --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
+       --check tip_uy=13.5606:0.001)
+ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
+       --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
+       --check tip_uy=13.5606:0.001)

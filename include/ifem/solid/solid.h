@@ -1,0 +1,333 @@
+/**
+ * @file
+ * The total-Lagrangian hyperelastic solid on its own Triangulation
+ * (design.md section 3, "Solid"): quasi-static load stepping with Newton,
+ * Newmark dynamics with a consistent mass, and the functions the FSI driver
+ * uses (nodal positions and velocities, the nodal FSI force of Eq. 13a).
+ */
+#ifndef ifem_solid_solid_h
+#define ifem_solid_solid_h
+
+#include <ifem/base/mesh.h>
+#include <ifem/base/parameters.h>
+#include <ifem/base/time_stepping.h>
+#include <ifem/solid/materials.h>
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/function.h>
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/tensor.h>
+
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/component_mask.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ifem
+{
+  class Statistics;
+  class PVDRecord;
+
+  namespace solid
+  {
+    using namespace dealii;
+
+    /**
+     * The three parts of the nodal FSI force of Eq. 13a and their sum
+     * f = -f_inert - f_int + f_ext, one Tensor per solid node (in the order
+     * of Solid::reference_positions()).
+     */
+    template <int dim>
+    struct FSIForce
+    {
+      std::vector<Tensor<1, dim>> inertial, internal, external, total;
+    };
+
+    /**
+     * A finite-strain hyperelastic solid in the total-Lagrangian
+     * formulation, displacement FE_Q(degree)^dim on a
+     * parallel::shared::Triangulation (every rank holds the whole mesh and
+     * the whole displacement and velocity vectors, which the transfer to
+     * the fluid needs). 2d is plane strain.
+     *
+     * As a Problem (`Problem type = solid`) it runs a scene: `Solid/Time
+     * integration/Scheme = static` steps the loads from 1/n to 1 with Newton
+     * and step halving; `newmark` integrates in time with the average
+     * acceleration rule. The FSI driver constructs it from its own
+     * ParameterHandler and calls the FSI functions instead.
+     */
+    template <int dim>
+    class Solid : public Problem
+    {
+    public:
+      /** Declares every entry (mesh, material, loads, solver, output). */
+      static void
+      declare_parameters(ParameterHandler &prm);
+
+      /**
+       * Reads and checks all parameters, creates the mesh and the DoFs.
+       * Throws InputError naming the entry at fault.
+       */
+      explicit Solid(ParameterHandler &prm,
+                     const MPI_Comm    comm = MPI_COMM_WORLD);
+
+      ~Solid() override;
+
+      /** Runs the scene: statics or dynamics, with output and monitors. */
+      void
+      run() override;
+
+      /**
+       * Quasi-static solve: load steps with Newton; a step whose Newton
+       * iteration fails is halved (up to `Max step halvings` times).
+       * Throws SolverFailure naming the step (and the cell of an inverted
+       * element) after writing the last converged state.
+       */
+      void
+      solve_static();
+
+      /**
+       * Sets the initial displacement and velocity from the .prm functions
+       * and the consistent initial acceleration M a0 = f_ext - f_int.
+       */
+      void
+      initialize_dynamics();
+
+      /** One Newmark step of size @p dt from the current state. */
+      void
+      do_time_step(const double dt);
+
+      /** @name The interface of the FSI driver (issue 5). */
+      /** @{ */
+
+      /** Number of solid nodes (support points of the FE). */
+      unsigned int
+      n_nodes() const;
+
+      /**
+       * The reference (undeformed) nodal positions X_a, a fixed ordering
+       * that all the other nodal functions use: by increasing DoF index of
+       * the node's x-component, the same on every rank.
+       */
+      const std::vector<Point<dim>> &
+      reference_positions() const;
+
+      /** x_a = X_a + u_a. */
+      std::vector<Point<dim>>
+      current_positions() const;
+
+      /** The nodal velocities v_a. */
+      std::vector<Tensor<1, dim>>
+      nodal_velocities() const;
+
+      /** Sets the nodal velocities (e.g. interpolated from the fluid). */
+      void
+      set_nodal_velocities(const std::vector<Tensor<1, dim>> &velocities);
+
+      /**
+       * x^{n+1} = x^n + dt v (Eq. 13e): u += dt v, and the acceleration
+       * (v - v_previous) / dt from the velocity at the last advance.
+       */
+      void
+      advance_positions(const double dt);
+
+      /** The nodal accelerations of the last advance_positions(). */
+      std::vector<Tensor<1, dim>>
+      nodal_accelerations() const;
+
+      /**
+       * The fluid velocity gradient grad v (with respect to the current
+       * coordinates) at quadrature point @p q of the solid cell with active
+       * index @p cell, whose current position is @p x.
+       */
+      using VelocityGradient
+        = std::function<Tensor<2, dim>(const unsigned int cell,
+                                       const unsigned int q,
+                                       const Point<dim>  &x)>;
+
+      /**
+       * The nodal FSI force of Eq. 13a:
+       * - f_inert_a = int (rho_s - rho_f) N_a N_b dOmega0 acc_b (consistent
+       *   mass, @p accelerations one per node),
+       * - f_int_a = int (P_s - P_f) : Grad N_a dOmega0 with
+       *   P_f = J sigma_f F^-T, sigma_f = mu_f (grad v + grad v^T) from
+       *   @p fluid_velocity_gradient (none: P_f = 0),
+       * - f_ext_a = int (rho_s - rho_f) g N_a dOmega0 + @p extra_forces_a
+       *   (may be empty).
+       * The result is the same on every rank.
+       */
+      FSIForce<dim>
+      fsi_force(const double                       fluid_density,
+                const double                       fluid_viscosity,
+                const Tensor<1, dim>              &gravity,
+                const std::vector<Tensor<1, dim>> &accelerations,
+                const VelocityGradient            &fluid_velocity_gradient,
+                const std::vector<Tensor<1, dim>> &extra_forces = {}) const;
+
+      /** The quadrature rule of the cells, which indexes (cell, q). */
+      const Quadrature<dim> &
+      quadrature() const;
+      /** @} */
+
+      /** The displacement at the reference point @p p (any rank). */
+      Tensor<1, dim>
+      point_displacement(const Point<dim> &p) const;
+
+      /** int W dOmega0 */
+      double
+      strain_energy() const;
+
+      /** 1/2 int rho v.v dOmega0 */
+      double
+      kinetic_energy() const;
+
+      /** Reference volume (area in 2d). */
+      double
+      reference_volume() const;
+
+      /** L2 and H1-seminorm errors of u against @p exact (dim components). */
+      std::pair<double, double>
+      displacement_errors(const Function<dim> &exact) const;
+
+      /** The solid's density rho_s. */
+      double
+      density() const;
+
+      const DoFHandler<dim> &
+      get_dof_handler() const;
+
+      /** The displacement vector (complete on every rank). */
+      const Vector<double> &
+      displacement() const;
+
+      /** Sets the displacement (complete vector, e.g. a restart or a test). */
+      void
+      set_displacement(const Vector<double> &u);
+
+      /** Writes solid-NNNN.vtu/.pvtu and adds it to solid.pvd. */
+      void
+      write_output(const unsigned int step, const double time);
+
+      /** Newton and linear iterations of the last solve. */
+      unsigned int last_newton_iterations = 0, last_linear_iterations = 0;
+
+    private:
+      struct BoundaryFunction
+      {
+        types::boundary_id             id;
+        std::unique_ptr<Function<dim>> function;
+        ComponentMask                  mask;
+      };
+
+      void
+      parse_boundary_list(const std::string             &text,
+                          const std::string             &entry,
+                          const unsigned int             n_components,
+                          std::vector<BoundaryFunction> &list);
+
+      void
+      setup_system();
+
+      /**
+       * Residual R = f_int + inertia - f_ext (into system_rhs as -R) and,
+       * if @p matrix, the tangent dR/du. @p load scales the static loads,
+       * @p time is the functions' t; @p mass_coefficient multiplies the
+       * mass matrix in the tangent, @p acceleration (may be null) gives the
+       * inertia in the residual. @p stiffness = false leaves K out (used
+       * for the initial acceleration). Returns the l2 norm of R on the
+       * unconstrained DoFs. Throws the internal InvertedElement if J <= 0.
+       */
+      double
+      assemble(const bool            matrix,
+               const double          load,
+               const double          time,
+               const double          mass_coefficient,
+               const Vector<double> *acceleration,
+               const bool            stiffness = true);
+
+      unsigned int
+      solve_linear(Vector<double> &du);
+
+      /**
+       * Newton on the current u (Dirichlet values already set); returns
+       * false if it does not converge. @p newmark: the dynamic residual.
+       */
+      bool
+      newton(const double load,
+             const double time,
+             const bool   newmark,
+             const double dt,
+             std::string &why);
+
+      void
+      apply_dirichlet(const double load, const double time);
+
+      void
+      record_statistics(const unsigned int step, const double time);
+
+      MPI_Comm           comm;
+      ConditionalOStream pcout;
+      ParameterHandler  &prm;
+
+      // parameters
+      MeshParameters                 mesh_parameters;
+      OutputParameters               output_parameters;
+      MaterialParameters             material_parameters;
+      unsigned int                   degree;
+      double                         rho;
+      std::unique_ptr<Function<dim>> gravity;
+      std::vector<BoundaryFunction>  dirichlet, traction, pressure;
+      std::unique_ptr<Function<dim>> initial_displacement, initial_velocity;
+      std::unique_ptr<Function<dim>> mesh_transformation;
+      std::string                    scheme;
+      double                         dt, end_time;
+      unsigned int                   n_load_steps, max_halvings;
+      double                         newmark_beta, newmark_gamma;
+      unsigned int                   max_newton;
+      double                         newton_rel_tol, newton_abs_tol;
+      std::string                    linear_solver, direct_solver_type;
+      double                         linear_tol;
+      std::vector<std::pair<std::string, Point<dim>>> monitors;
+      std::string                                     source_directory;
+
+      // discretization
+      parallel::shared::Triangulation<dim> triangulation;
+      std::unique_ptr<Material<dim>>       material;
+      FESystem<dim>                        fe;
+      DoFHandler<dim>                      dof_handler;
+      QGauss<dim>                          quadrature_formula;
+      QGauss<dim - 1>                      face_quadrature_formula;
+      IndexSet                       locally_owned_dofs, locally_relevant_dofs;
+      AffineConstraints<double>      hanging_node_constraints;
+      AffineConstraints<double>      newton_constraints;
+      TrilinosWrappers::SparseMatrix system_matrix;
+      TrilinosWrappers::MPI::Vector  system_rhs;
+      std::vector<std::vector<bool>> constant_modes;
+
+      // state: complete vectors, identical on all ranks
+      Vector<double> u, v, a, u_old, v_old, a_old, v_fsi_previous;
+      double         current_time = 0;
+
+      // nodes
+      std::vector<Point<dim>>                               node_points;
+      std::vector<std::array<types::global_dof_index, dim>> node_dofs;
+
+      std::unique_ptr<Statistics> statistics;
+      std::unique_ptr<PVDRecord>  pvd;
+      unsigned int                n_outputs = 0;
+      double                      wall_start;
+    };
+  } // namespace solid
+} // namespace ifem
+
+#endif
