@@ -528,7 +528,7 @@ namespace ifem
           AffineConstraints<double> hanging_nodes(relevant);
           DoFTools::make_hanging_node_constraints(dof_handler, hanging_nodes);
           hanging_nodes.close();
-          // hanging_nodes.distribute(marker);
+          hanging_nodes.distribute(marker);
         }
       TrilinosWrappers::MPI::Vector w(owned, relevant, comm);
       w = marker;
