@@ -1102,6 +1102,16 @@ namespace ifem
     }
 
     template <int dim>
+    void
+    Solid<dim>::set_gravity(std::unique_ptr<Function<dim>> g)
+    {
+      AssertThrow(g && g->n_components == dim,
+                  ExcMessage(
+                    "Solid::set_gravity needs a dim-component function"));
+      gravity = std::move(g);
+    }
+
+    template <int dim>
     double
     Solid<dim>::density() const
     {

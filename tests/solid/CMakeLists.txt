@@ -21,3 +21,4 @@ ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
        --check tip_uy=13.5606:0.001)
+ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)

@@ -199,6 +199,13 @@ namespace ifem
       std::pair<double, double>
       displacement_errors(const Function<dim> &exact) const;
 
+      /**
+       * Replaces the body force per unit mass g(x, t) of `Solid/Gravity`
+       * (e.g. a manufactured solution's, or one from the physics terms).
+       */
+      void
+      set_gravity(std::unique_ptr<Function<dim>> g);
+
       /** The solid's density rho_s. */
       double
       density() const;
