@@ -22,3 +22,5 @@ ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
        --check tip_uy=13.5606:0.001)
 ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)
+ifem_add_test(NAME solid_fsi_force SOURCE fsi_force.cc COMPONENTS solid)
+ifem_add_test(NAME solid_fsi_force MPI 2 SOURCE fsi_force.cc COMPONENTS solid)
