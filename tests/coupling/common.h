@@ -101,8 +101,10 @@ namespace coupling_tests
     Fluid(const MeshKind     kind,
           const unsigned int level,
           const bool         with_pressure  = true,
-          const bool         with_dirichlet = false)
-        : tria(MPI_COMM_WORLD)
+          const bool         with_dirichlet = false,
+          const MPI_Comm     comm           = MPI_COMM_WORLD)
+        : comm(comm)
+        , tria(comm)
         , fe(with_pressure ? FESystem<dim>(FESystem<dim>(FE_Q<dim>(1), dim),
                                            1,
                                            FE_Q<dim>(1),
@@ -153,10 +155,10 @@ namespace coupling_tests
         }
         std::function<Tensor<1, dim>(const Point<dim> &)> f;
       };
-      TrilinosWrappers::MPI::Vector v(owned, MPI_COMM_WORLD);
+      TrilinosWrappers::MPI::Vector v(owned, comm);
       VectorTools::interpolate(dof_handler, F(f, fe.n_components()), v);
       constraints.distribute(v);
-      TrilinosWrappers::MPI::Vector ghosted(owned, relevant, MPI_COMM_WORLD);
+      TrilinosWrappers::MPI::Vector ghosted(owned, relevant, comm);
       ghosted = v;
       return ghosted;
     }
@@ -164,9 +166,10 @@ namespace coupling_tests
     TrilinosWrappers::MPI::Vector
     zero_vector() const
     {
-      return TrilinosWrappers::MPI::Vector(owned, MPI_COMM_WORLD);
+      return TrilinosWrappers::MPI::Vector(owned, comm);
     }
 
+    MPI_Comm                                  comm;
     parallel::distributed::Triangulation<dim> tria;
     FESystem<dim>                             fe;
     DoFHandler<dim>                           dof_handler;
