@@ -24,11 +24,14 @@
 //    a quadratic), v = 0. Points on a vertex, on the boundary, in a cell.
 // 4. A line probe file with columns x,y,u,v,p and the same values.
 // 5. Couette flow u = (gamma y, 0), p = p0 (an exact Navier-Stokes solution
-//    in Q1) on a mesh refined twice next to the wall (hanging nodes on the
-//    wall and in the fluid), away from the corners: both methods give the
-//    exact force L (mu gamma, -p0). The corner terms of w cancel (same cell
-//    height at both ends, constant stress), so this holds only if w is
-//    conforming at the hanging nodes.
+//    in Q1, constant stress sigma) on a mesh refined twice next to the wall
+//    for x > 1 (hanging nodes on x = 1 and in the fluid). Surface: the exact
+//    force L (mu gamma, -p0). Variational: R_k = int sigma_kj d_j(phi) =
+//    sigma_kj oint phi n_j, which for a conforming phi (w = phi e_k) is the
+//    wall term plus the inlet/outlet corner cells of heights h_in, h_out:
+//    F = (mu gamma L + p0 (h_out - h_in)/2, -p0 L - mu gamma (h_out - h_in)/2).
+//    A non-conforming w (no hanging node constraints) adds the jump of phi
+//    on the one coarse/fine interface x = 1, so this fails without them.
 // Run on 1 and 2 ranks with the same stored output.
 #include <ifem/base/statistics.h>
 #include <ifem/fluid/monitors.h>
@@ -364,8 +367,8 @@ main(int argc, char **argv)
     for (unsigned int cycle = 0; cycle < 2; ++cycle)
       {
         for (const auto &cell : tria.active_cell_iterators())
-          if (cell->is_locally_owned() && cell->center()[0] > 0.5
-              && cell->center()[0] < 1.3 && cell->center()[1] < 0.3)
+          if (cell->is_locally_owned() && cell->center()[0] > 1.
+              && cell->center()[1] < 0.3)
             cell->set_refine_flag();
         tria.execute_coarsening_and_refinement();
       }
@@ -375,26 +378,48 @@ main(int argc, char **argv)
     const MappingQ<2> mapping(2);
     ifem_tests::check("the mesh has hanging nodes", tria.has_hanging_nodes());
     const auto solution = interpolate(mapping, dof_handler, couette);
+    // the heights of the corner cells at the inlet and the outlet
+    double h_in = 0, h_out = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            const double height = cell->extent_in_direction(1);
+            if (cell->vertex(v).distance(Point<2>(0, 0)) < 1e-12)
+              h_in = height;
+            if (cell->vertex(v).distance(Point<2>(L, 0)) < 1e-12)
+              h_out = height;
+          }
+    h_in  = Utilities::MPI::max(h_in, MPI_COMM_WORLD);
+    h_out = Utilities::MPI::max(h_out, MPI_COMM_WORLD);
+    ifem_tests::check_close("inlet corner cell height", h_in, 1. / 8, 1e-14);
+    ifem_tests::check_close("outlet corner cell height", h_out, 1. / 32, 1e-14);
+    const double corner = (h_out - h_in) / 2;
     out << "Couette on a locally refined mesh (" << tria.n_global_active_cells()
-        << " cells): exact force " << L * mu * gamma << ", " << -L * p0 << "\n";
+        << " cells): surface force exact " << L * mu * gamma << ", " << -L * p0
+        << "\n";
     for (const auto *monitors : {&variational, &surface})
       {
         monitors
           ->evaluate(mapping, dof_handler, solution, nullptr, rho, mu, stats);
         stats.end_row();
-        const std::string name
-          = monitors == &variational ? "variational" : "surface";
+        const bool        v    = monitors == &variational;
+        const std::string name = v ? "variational" : "surface";
         ifem_tests::check_close("Couette " + name + " drag",
                                 stats.last_value("drag"),
-                                L * mu * gamma,
+                                L * mu * gamma + (v ? p0 * corner : 0.),
                                 tol);
         ifem_tests::check_close("Couette " + name + " lift",
                                 stats.last_value("lift"),
-                                -L * p0,
+                                -L * p0 - (v ? mu * gamma * corner : 0.),
                                 tol);
         ifem_tests::check_close("Couette a_u",
                                 stats.last_value("a_u"),
                                 gamma * 0.7,
+                                tol);
+        ifem_tests::check_close("Couette mid_u (on x = 1)",
+                                stats.last_value("mid_u"),
+                                gamma * 0.5,
                                 tol);
         out << "  " << name << ": drag " << stats.last_value("drag")
             << ", lift " << stats.last_value("lift") << "\n";
