@@ -24,3 +24,10 @@ ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
 ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force SOURCE fsi_force.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force MPI 2 SOURCE fsi_force.cc COMPONENTS solid)
+# Newmark (average acceleration), 10 periods of a released cantilever: the
+# energy within 1e-3 and the period within 1 % of Euler-Bernoulli's
+# T1 = 3.2757 s (Newmark's period error at T/40 is about 0.2 %).
+ifem_add_test(NAME solid_beam_dynamic SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/beam_dynamic.prm
+       --set "Output/Write fields=false"
+       --check-energy 1e-3 --check-period tip_uy=3.2757:0.033)

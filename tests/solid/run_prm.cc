@@ -8,9 +8,29 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #include "../tests.h"
+
+// The registry's declare_parameters takes (prm) or (prm, text), depending
+// on the version of base: call whichever exists.
+template <typename E>
+auto
+declare_problem(const E &e, dealii::ParameterHandler &p, const std::string &t)
+  -> decltype(e.declare_parameters(p, t), void())
+{
+  e.declare_parameters(p, t);
+}
+template <typename E>
+auto
+declare_problem(const E &e, dealii::ParameterHandler &p, const std::string &)
+  -> decltype(e.declare_parameters(p), void())
+{
+  e.declare_parameters(p);
+}
 
 int
 main(int argc, char **argv)
@@ -26,7 +46,8 @@ main(int argc, char **argv)
       return 3;
     }
   std::vector<std::pair<std::string, std::string>> overrides;
-  std::vector<std::string>                         checks;
+  std::vector<std::string>                         checks, periods;
+  double                                           energy_tolerance = -1;
   for (int i = 2; i + 1 < argc; i += 2)
     {
       const std::string opt = argv[i], arg = argv[i + 1];
@@ -35,6 +56,10 @@ main(int argc, char **argv)
         overrides.emplace_back(arg.substr(0, eq), arg.substr(eq + 1));
       else if (opt == "--check")
         checks.push_back(arg);
+      else if (opt == "--check-period")
+        periods.push_back(arg);
+      else if (opt == "--check-energy")
+        energy_tolerance = std::stod(arg);
     }
   std::string directory;
   try
@@ -53,7 +78,7 @@ main(int argc, char **argv)
       const unsigned int dim = top.get_integer("Dimension");
       ParameterHandler   prm;
       declare_top(prm);
-      entry.declare_parameters(prm);
+      declare_problem(entry, prm, text);
       ifem::parse_parameters(prm, text, argv[1], overrides);
       prm.enter_subsection("Output");
       directory = prm.get("Output directory");
@@ -86,6 +111,70 @@ main(int argc, char **argv)
         std::cout << column << " = " << value << " (expected " << expected
                   << " +- " << tol << ")" << std::endl;
       ifem_tests::check_close(column, value, expected, tol);
+    }
+
+  // the whole columns, for the time series checks
+  std::map<std::string, std::vector<double>> columns;
+  {
+    std::ifstream in(directory + "/statistics.csv");
+    std::string   line;
+    std::getline(in, line);
+    const auto names = Utilities::split_string_list(line, ',');
+    while (std::getline(in, line))
+      {
+        std::istringstream ls(line);
+        std::string        field;
+        for (const auto &n : names)
+          if (std::getline(ls, field, ','))
+            columns[n].push_back(field.empty() ? 0. : std::stod(field));
+      }
+  }
+  if (energy_tolerance >= 0)
+    {
+      // max |E(t) - E(0)| / E(0) over all rows
+      const auto &E   = columns["total_energy"];
+      double      dev = 0;
+      for (const double e : E)
+        dev = std::max(dev, std::abs(e - E[0]) / E[0]);
+      if (root)
+        std::cout << "total energy: " << E.size()
+                  << " rows, max relative deviation "
+                  << (dev < energy_tolerance ? "below " : "ABOVE ")
+                  << energy_tolerance << std::endl;
+      ifem_tests::check_close("max relative energy deviation",
+                              dev,
+                              0.,
+                              energy_tolerance);
+    }
+  for (const auto &c : periods)
+    {
+      // the mean period between downward crossings of the column's mean
+      const auto   eq = c.find('='), colon = c.find(':');
+      const auto  &y        = columns[c.substr(0, eq)];
+      const auto  &t        = columns["time"];
+      const double expected = std::stod(c.substr(eq + 1, colon - eq - 1));
+      const double tol      = std::stod(c.substr(colon + 1));
+      double       mean     = 0;
+      for (const double v : y)
+        mean += v / y.size();
+      std::vector<double> crossings;
+      for (unsigned int i = 1; i < y.size(); ++i)
+        if (y[i - 1] > mean && y[i] <= mean)
+          crossings.push_back(t[i - 1]
+                              + (t[i] - t[i - 1]) * (y[i - 1] - mean)
+                                  / (y[i - 1] - y[i]));
+      const double period
+        = crossings.size() > 1
+            ? (crossings.back() - crossings.front()) / (crossings.size() - 1)
+            : 0.;
+      if (root)
+        std::cout << c.substr(0, eq) << ": " << crossings.size()
+                  << " crossings, period " << period << " (expected "
+                  << expected << " +- " << tol << ")" << std::endl;
+      ifem_tests::check_close("period of " + c.substr(0, eq),
+                              period,
+                              expected,
+                              tol);
     }
   return ifem_tests::exit_code();
 }
