@@ -74,7 +74,7 @@ main(int argc, char **argv)
 
       ParameterHandler prm;
       ifem::declare_top_level_parameters(prm);
-      entry.declare_parameters(prm);
+      entry.declare_parameters(prm, text);
       ifem::parse_parameters(prm, text, source, cl.overrides);
       if (cl.print_parameters)
         {

@@ -86,7 +86,11 @@ namespace ifem
     {
       std::string                               name;
       std::string                               description;
-      std::function<void(ParameterHandler &)>   declare_parameters;
+      /** Declares the problem's entries; the second argument is the text
+          of the parameter file, for problems whose entries depend on it
+          (e.g. one subsection per solid named in a list). */
+      std::function<void(ParameterHandler &, const std::string &)>
+        declare_parameters;
       std::function<std::unique_ptr<Problem>(unsigned int, ParameterHandler &)>
         create;
     };
@@ -124,8 +128,32 @@ namespace ifem
     const bool ifem_registered_problem_##CLASS = ::ifem::ProblemRegistry::add( \
       {NAME,                                                                   \
        DESCRIPTION,                                                            \
-       [](::dealii::ParameterHandler &prm) {                                   \
+       [](::dealii::ParameterHandler &prm, const std::string &) {              \
          CLASS<2>::declare_parameters(prm);                                    \
+       },                                                                      \
+       [](unsigned int dim, ::dealii::ParameterHandler &prm)                   \
+         -> std::unique_ptr<::ifem::Problem> {                                 \
+         if (dim == 2)                                                         \
+           return std::make_unique<CLASS<2>>(prm);                             \
+         return std::make_unique<CLASS<3>>(prm);                               \
+       }});                                                                    \
+  }
+
+/**
+ * Like IFEM_REGISTER_PROBLEM, for a CLASS whose entries depend on the
+ * parameter file: it has a static
+ * declare_parameters(ParameterHandler&, const std::string &prm_text), which
+ * may peek at the text (ParameterHandler::parse_input_from_string with
+ * skip_undefined = true) before declaring.
+ */
+#define IFEM_REGISTER_PROBLEM_WITH_TEXT(NAME, DESCRIPTION, CLASS)              \
+  namespace                                                                    \
+  {                                                                            \
+    const bool ifem_registered_problem_##CLASS = ::ifem::ProblemRegistry::add( \
+      {NAME,                                                                   \
+       DESCRIPTION,                                                            \
+       [](::dealii::ParameterHandler &prm, const std::string &text) {          \
+         CLASS<2>::declare_parameters(prm, text);                              \
        },                                                                      \
        [](unsigned int dim, ::dealii::ParameterHandler &prm)                   \
          -> std::unique_ptr<::ifem::Problem> {                                 \
