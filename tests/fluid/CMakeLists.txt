@@ -9,3 +9,5 @@ ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONE
 ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid MPI 2)
+ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid MPI 2)
