@@ -961,6 +961,10 @@ namespace ifem
 
       if (scheme == "static")
         {
+          // the unloaded state is row 0 (and the last good state if the
+          // first load step fails)
+          last_newton_iterations = last_linear_iterations = 0;
+          record_statistics(0, 0.);
           solve_static();
         }
       else
@@ -1316,6 +1320,10 @@ namespace ifem
     void
     Solid<dim>::write_output(const unsigned int step, const double time)
     {
+      // the last good state may already be on disk (a failure right after
+      // an output): do not record it twice
+      if (n_outputs > 0 && step == last_output_step && time == last_output_time)
+        return;
       if (!pvd)
         {
           output_parameters.create_directory();
@@ -1416,6 +1424,8 @@ namespace ifem
         }
       pvd->add(time, record);
       ++n_outputs;
+      last_output_step = step;
+      last_output_time = time;
     }
 
     template class Solid<2>;

@@ -31,3 +31,17 @@ ifem_add_test(NAME solid_beam_dynamic SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/beam_dynamic.prm
        --set "Output/Write fields=false"
        --check-energy 1e-3 --check-period tip_uy=3.2757:0.033)
+# Failures: a Dirichlet value that pushes the top of a block below its
+# bottom inverts the elements; the message names the load step and the cell
+# and the last good state is on disk. A Newton iteration limit too small for
+# Cook's membrane: the message names the load step.
+ifem_add_test(NAME solid_inverted_element SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/inverted_block.prm
+       --expect-failure "load step 1|inverted element in cell|J = ")
+ifem_add_test(NAME solid_newton_failure SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
+       --set "Mesh/Grid arguments=4, 4 : 0, 0 : 1, 1 : true"
+       --set "Solid/Time integration/Load steps=2"
+       --set "Solid/Time integration/Max step halvings=1"
+       --set "Solid/Solver/Max Newton iterations=2"
+       --expect-failure "load step 1|Newton did not converge|Load steps")

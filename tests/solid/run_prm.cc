@@ -48,6 +48,10 @@ main(int argc, char **argv)
   std::vector<std::pair<std::string, std::string>> overrides;
   std::vector<std::string>                         checks, periods;
   double                                           energy_tolerance = -1;
+  // --expect-failure TEXT: the run must stop with SolverFailure (exit 2)
+  // whose message contains every |-separated part of TEXT, and the last
+  // good output (statistics.csv, solid.pvd) must exist.
+  std::string expect_failure;
   for (int i = 2; i + 1 < argc; i += 2)
     {
       const std::string opt = argv[i], arg = argv[i + 1];
@@ -58,6 +62,8 @@ main(int argc, char **argv)
         checks.push_back(arg);
       else if (opt == "--check-period")
         periods.push_back(arg);
+      else if (opt == "--expect-failure")
+        expect_failure = arg;
       else if (opt == "--check-energy")
         energy_tolerance = std::stod(arg);
     }
@@ -96,7 +102,23 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "ifem: the run stopped: " << e.what() << std::endl;
-      return 2;
+      if (expect_failure.empty())
+        return 2;
+      const std::string msg = e.what();
+      for (const auto &part : Utilities::split_string_list(expect_failure, '|'))
+        ifem_tests::check("the message names '" + part + "'",
+                          msg.find(part) != std::string::npos);
+      for (const std::string f : {"/statistics.csv", "/solid.pvd"})
+        ifem_tests::check("the last good output " + directory + f + " exists",
+                          static_cast<bool>(std::ifstream(directory + f)));
+      if (root)
+        std::cout << "failed as expected: " << msg << std::endl;
+      return ifem_tests::exit_code();
+    }
+  if (!expect_failure.empty())
+    {
+      std::cerr << "the run was expected to fail" << std::endl;
+      return 1;
     }
   ifem::Statistics stats(MPI_COMM_WORLD, "unused.csv");
   stats.read(directory + "/statistics.csv");

@@ -331,7 +331,8 @@ namespace ifem
 
       std::unique_ptr<Statistics> statistics;
       std::unique_ptr<PVDRecord>  pvd;
-      unsigned int                n_outputs = 0;
+      unsigned int                n_outputs = 0, last_output_step = 0;
+      double                      last_output_time = 0;
       double                      wall_start;
     };
   } // namespace solid
