@@ -160,6 +160,32 @@ namespace ifem
                                "dim velocity components and one pressure "
                                "component."));
       }
+
+      /** Throws InputError if no boundary face carries one of @p ids. */
+      template <int dim>
+      void
+      check_boundary_ids(const DoFHandler<dim>                 &dof_handler,
+                         const std::vector<types::boundary_id> &ids)
+      {
+        if (ids.empty())
+          return;
+        std::vector<unsigned int> n_faces(ids.size(), 0);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned() && cell->at_boundary())
+            for (const auto &face : cell->face_iterators())
+              if (face->at_boundary())
+                for (unsigned int i = 0; i < ids.size(); ++i)
+                  if (face->boundary_id() == ids[i])
+                    ++n_faces[i];
+        std::vector<unsigned int> n_global(ids.size(), 0);
+        Utilities::MPI::sum(n_faces, dof_handler.get_communicator(), n_global);
+        for (unsigned int i = 0; i < ids.size(); ++i)
+          if (n_global[i] == 0)
+            throw InputError(section
+                             + "/Force boundary ids: the mesh has no "
+                               "boundary face with id "
+                             + std::to_string(ids[i]));
+      }
     } // namespace
 
 
@@ -411,6 +437,7 @@ namespace ifem
     Monitors<dim>::check_points(const Mapping<dim>    &mapping,
                                 const DoFHandler<dim> &dof_handler) const
     {
+      check_boundary_ids(dof_handler, force_boundary_ids);
       std::vector<Point<dim>>  points;
       std::vector<std::string> what;
       collect_points(points, what);
@@ -613,6 +640,7 @@ namespace ifem
       check_element(dof_handler);
       if (force_boundary_ids.empty())
         return Tensor<1, dim>();
+      check_boundary_ids(dof_handler, force_boundary_ids);
       if (force_method == ForceMethod::surface)
         return surface_force(mapping, dof_handler, solution, mu);
       return variational_force(mapping,

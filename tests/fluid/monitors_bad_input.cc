@@ -158,6 +158,18 @@ main(int argc, char **argv)
     [&]() { line.write_line_probes(mapping, dof_handler, solution, "."); },
     {"Monitors/Line probes", "probe 'cut'", "(1.2, 0.5)"});
 
+  // a force boundary id the mesh does not have (the unit square has 0..3)
+  const auto no_id = parse({{"Force boundary ids", "0, 7"}});
+  expect_input_error("force boundary id not in the mesh, check_points",
+                     [&]() { no_id.check_points(mapping, dof_handler); },
+                     {"Monitors/Force boundary ids", "id 7"});
+  expect_input_error(
+    "force boundary id not in the mesh, evaluate",
+    [&]() {
+      no_id.evaluate(mapping, dof_handler, solution, nullptr, 1, 1, stats);
+    },
+    {"Monitors/Force boundary ids", "id 7"});
+
   // points on the boundary are inside; nothing on: no columns
   const auto boundary = parse({{"Point probes", "corner: 1,1; edge: 0,0.3"},
                                {"Line probes", "diagonal: 0,0 : 1,1 : 3"}});

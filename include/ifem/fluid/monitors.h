@@ -112,7 +112,8 @@ namespace ifem
 
       /**
        * Throws ifem::InputError naming the probe and the point if a point of
-       * a probe or of the pressure difference lies outside the domain.
+       * a probe or of the pressure difference lies outside the domain, or
+       * naming the id if no boundary face has one of `Force boundary ids`.
        * evaluate() and write_line_probes() check the same, so calling this
        * (after the mesh is made) only makes the error come before any work.
        */
