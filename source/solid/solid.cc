@@ -67,6 +67,20 @@ namespace ifem
         return d;
       }
 
+      // deal.II's exceptions carry their message in print_info(); what()
+      // adds a stack trace the user does not need.
+      std::string
+      short_message(const std::exception &e)
+      {
+        if (const auto *d = dynamic_cast<const ExceptionBase *>(&e))
+          {
+            std::ostringstream os;
+            d->print_info(os);
+            return trim(os.str());
+          }
+        return e.what();
+      }
+
       template <int dim>
       Tensor<2, dim>
       deformation_gradient(const Tensor<2, dim> &grad_u)
@@ -711,8 +725,9 @@ namespace ifem
               throw SolverFailure("solid: the linear solver (" + linear_solver
                                   + " + AMG) failed after "
                                   + std::to_string(control.last_step())
-                                  + " iterations; try Solid/Solver/Linear "
-                                    "solver = direct");
+                                  + " iterations (" + short_message(e)
+                                  + "); try Solid/Solver/Linear solver = "
+                                    "direct");
             }
           its = control.last_step();
         }

@@ -16,11 +16,11 @@ ifem_add_test(NAME solid_csm2 SOURCE run_prm.cc COMPONENTS solid
 ifem_add_test(NAME solid_cook_coarse SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
-       --check tip_uy=13.5606:0.001)
+       --check tip_uy=13.560581:2e-6)
 ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
-       --check tip_uy=13.5606:0.001)
+       --check tip_uy=13.560581:2e-6)
 ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force SOURCE fsi_force.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force MPI 2 SOURCE fsi_force.cc COMPONENTS solid)
@@ -45,3 +45,12 @@ ifem_add_test(NAME solid_newton_failure SOURCE run_prm.cc COMPONENTS solid
        --set "Solid/Time integration/Max step halvings=1"
        --set "Solid/Solver/Max Newton iterations=2"
        --expect-failure "load step 1|Newton did not converge|Load steps")
+ifem_add_test(NAME solid_csm1 MPI 2 SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+       --check A_ux=-7.187e-3:0.072e-3 --check A_uy=-66.10e-3:0.66e-3)
+# the iterative path: CG + ML AMG gives the direct solver's result
+ifem_add_test(NAME solid_cook_cg SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
+       --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
+       --set "Solid/Solver/Linear solver=cg"
+       --check tip_uy=13.560581:2e-5)
