@@ -2,6 +2,7 @@
 #include <ifem/base/functions.h>
 #include <ifem/base/statistics.h>
 #include <ifem/fluid/fluid_problem.h>
+#include <ifem/fluid/monitors.h>
 
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
@@ -13,18 +14,13 @@ namespace ifem
 {
   namespace fluid
   {
-    // Until the monitors land this is an empty class; the driver only
-    // holds a pointer to it.
-    template <int dim>
-    class Monitors
-    {};
-
     template <int dim>
     void
     FluidProblem<dim>::declare_parameters(ParameterHandler &prm)
     {
       NavierStokesParameters::declare_parameters(prm);
       OutputParameters::declare_parameters(prm, "output-fluid");
+      Monitors<dim>::declare_parameters(prm);
     }
 
     template <int dim>
@@ -33,6 +29,8 @@ namespace ifem
     {
       params.parse_parameters(prm, dim);
       output.parse_parameters(prm);
+      monitors = std::make_unique<Monitors<dim>>();
+      monitors->parse_parameters(prm);
       ns = std::make_unique<NavierStokes<dim>>(MPI_COMM_WORLD, params);
     }
 
@@ -56,6 +54,14 @@ namespace ifem
       statistics->add_value("newton_iterations", info.newton_iterations);
       statistics->add_value("linear_iterations", info.linear_iterations);
       statistics->add_value("wall_time", wall_time);
+      monitors->evaluate(ns->get_mapping(),
+                         ns->get_dof_handler(),
+                         ns->get_solution(),
+                         params.time.is_steady() ? nullptr
+                                                 : &ns->get_time_derivative(),
+                         ns->density(),
+                         ns->viscosity(),
+                         *statistics);
       statistics->end_row();
 
       if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
@@ -83,6 +89,8 @@ namespace ifem
 
       ns->make_mesh();
       ns->setup();
+      // A probe outside the domain is bad input: stop before the solve.
+      monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         std::cout << "fluid " << dim
                   << "d: " << ns->get_triangulation().n_global_active_cells()
@@ -136,6 +144,10 @@ namespace ifem
             }
         }
 
+      monitors->write_line_probes(ns->get_mapping(),
+                                  ns->get_dof_handler(),
+                                  ns->get_solution(),
+                                  output.directory);
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         std::cout << "total wall time " << total_timer.wall_time() << " s"
                   << std::endl;

@@ -20,6 +20,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace ifem
@@ -881,12 +882,26 @@ namespace ifem
         subdomain(i) = triangulation.locally_owned_subdomain();
       data_out.add_data_vector(subdomain, "subdomain");
       data_out.build_patches(mapping);
-      const std::string name
-        = data_out.write_vtu_with_pvtu_record(directory + "/",
-                                              "solution",
-                                              index,
-                                              comm,
-                                              4);
+      // The output contract names the files solution-NNNN.pvtu with one
+      // solution-NNNN.R.vtu per rank.
+      const std::string base = "solution-" + Utilities::int_to_string(index, 4);
+      const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+      {
+        std::ofstream out(directory + "/" + base + "."
+                          + Utilities::int_to_string(rank, 4) + ".vtu");
+        data_out.write_vtu(out);
+      }
+      const std::string name = base + ".pvtu";
+      if (rank == 0)
+        {
+          std::vector<std::string> pieces;
+          for (unsigned int r = 0; r < n_ranks; ++r)
+            pieces.push_back(base + "." + Utilities::int_to_string(r, 4)
+                             + ".vtu");
+          std::ofstream out(directory + "/" + name);
+          data_out.write_pvtu_record(out, pieces);
+        }
       record.add(current_time, name);
     }
 

@@ -9,5 +9,8 @@ ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONE
 ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid MPI 2)
+ifem_add_test(NAME fluid_convergence_kovasznay_2d SOURCE convergence.cc COMPONENTS base fluid ARGS 2)
+ifem_add_test(NAME fluid_convergence_beltrami_3d SOURCE convergence.cc COMPONENTS base fluid ARGS 3)
 ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid MPI 2)
+ifem_add_test(NAME fluid_convergence_beltrami_3d_long SOURCE convergence.cc COMPONENTS base fluid ARGS 3 long LABELS benchmark TIMEOUT 3600)
