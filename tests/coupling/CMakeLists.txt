@@ -10,3 +10,11 @@ foreach(_np 1 2 3)
   ifem_add_test(NAME coupling_parallel SOURCE parallel.cc COMPONENTS coupling
     MPI ${_np} NUMDIFF_REL 1e-12 NUMDIFF_ABS 1e-12)
 endforeach()
+# Cost per point of reinit / interpolate / spread on the fluid solver's own
+# mesh (1e5 and 8e5 velocity DoFs), next to one fluid Newton iteration.
+foreach(_np 1 2)
+  ifem_add_test(NAME coupling_benchmark SOURCE benchmark.cc
+    COMPONENTS coupling fluid MPI ${_np} LABELS benchmark TIMEOUT 3600)
+endforeach()
+# On the fluid solver's own DoFHandler, solution and constraints.
+ifem_add_test(NAME coupling_fluid SOURCE fluid.cc COMPONENTS coupling fluid)
