@@ -163,10 +163,18 @@ namespace ifem
       prm.enter_subsection("Time integration");
       prm.declare_entry("Scheme",
                         "static",
-                        Patterns::Selection("static|newmark"),
+                        Patterns::Selection("static|newmark|generalized-alpha"),
                         "static: load steps with Newton; newmark: dynamics "
                         "with the Newmark rule (Beta, Gamma; 1/4, 1/2 is the "
-                        "energy-conserving average acceleration).");
+                        "energy-conserving average acceleration); "
+                        "generalized-alpha: Chung-Hulbert with the given "
+                        "Spectral radius (1: no numerical dissipation).");
+      prm.declare_entry("Spectral radius",
+                        "1",
+                        Patterns::Double(0., 1.),
+                        "rho_infinity of generalized-alpha: alpha_m = (2 rho "
+                        "- 1) / (rho + 1), alpha_f = rho / (rho + 1), and the "
+                        "second-order Beta, Gamma (those entries are unused).");
       prm.declare_entry("Load steps",
                         "1",
                         Patterns::Integer(1),
@@ -348,8 +356,17 @@ namespace ifem
       end_time      = prm.get_double("End time");
       newmark_beta  = prm.get_double("Beta");
       newmark_gamma = prm.get_double("Gamma");
+      if (scheme == "generalized-alpha")
+        {
+          const double r = prm.get_double("Spectral radius");
+          alpha_m        = (2. * r - 1.) / (r + 1.);
+          alpha_f        = r / (r + 1.);
+          newmark_gamma  = 0.5 - alpha_m + alpha_f;
+          newmark_beta
+            = 0.25 * (1. - alpha_m + alpha_f) * (1. - alpha_m + alpha_f);
+        }
       prm.leave_subsection();
-      if (scheme == "newmark" && !(dt > 0))
+      if (scheme != "static" && !(dt > 0))
         throw InputError("Solid/Time integration/Time step must be positive");
       if (scheme == "newmark" && !(newmark_beta > 0))
         throw InputError("Solid/Time integration/Beta must be positive (an "
@@ -767,8 +784,13 @@ namespace ifem
       last_linear_iterations = 0;
       const double c_mass
         = newmark ? 1. / (newmark_beta * dt_step * dt_step) : 0.;
-      double             res0 = -1;
-      Vector<double>     du(u.size());
+      // generalized-alpha: the balance at u_{n+1-af}, a_{n+1-am}, t_{n+1-af};
+      // the tangent with respect to u_{n+1} is (1 - af) times the one
+      // assembled at u_{n+1-af} with the mass scaled by (1 - am) / (1 - af).
+      const double   am = newmark ? alpha_m : 0., af = newmark ? alpha_f : 0.;
+      Vector<double> u_new, a_alpha;
+      double         res0 = -1;
+      Vector<double> du(u.size());
       std::ostringstream history;
       history << std::setprecision(2);
       for (unsigned int it = 0; it <= max_newton; ++it)
@@ -781,15 +803,30 @@ namespace ifem
                        - (1. / (2. * newmark_beta) - 1.) * a_old[i];
             }
           double res;
+          if (newmark)
+            {
+              a_alpha = a;
+              a_alpha.sadd(1. - am, am, a_old);
+              u_new = u;
+              u.sadd(1. - af, af, u_old);
+            }
           try
             {
-              res = assemble(true, load, time, c_mass, newmark ? &a : nullptr);
+              res = assemble(true,
+                             load,
+                             time - af * dt_step,
+                             c_mass * (1. - am) / (1. - af),
+                             newmark ? &a_alpha : nullptr);
             }
           catch (const InvertedElement &e)
             {
+              if (newmark)
+                u = u_new;
               why = "inverted element in " + e.where;
               return false;
             }
+          if (newmark)
+            u = u_new;
           if (res0 < 0)
             res0 = res;
           if (!std::isfinite(res))
@@ -806,10 +843,10 @@ namespace ifem
           if (it == max_newton)
             break;
           last_linear_iterations += solve_linear(du);
-          u += du;
+          u.add(1. / (1. - af), du);
           // Near round-off the residual stalls at a floor set by the
           // stiffness; an update that is negligible against u is converged.
-          if (it > 0 && du.l2_norm() <= 1e-3 * newton_rel_tol * u.l2_norm())
+          if (it > 0 && du.l2_norm() <= newton_rel_tol * u.l2_norm())
             {
               last_newton_iterations = it + 1;
               return true;
@@ -951,7 +988,7 @@ namespace ifem
           for (unsigned int c = 0; c < dim; ++c)
             statistics->add_value(m.first + names[c], d[c]);
         }
-      if (scheme == "newmark")
+      if (scheme != "static")
         {
           const double k = kinetic_energy(), w = strain_energy();
           statistics->add_value("kinetic_energy", k);

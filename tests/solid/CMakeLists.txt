@@ -54,3 +54,10 @@ ifem_add_test(NAME solid_cook_cg SOURCE run_prm.cc COMPONENTS solid
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
        --set "Solid/Solver/Linear solver=cg"
        --check tip_uy=13.560581:2e-5)
+# generalized-alpha with rho_inf = 1 is non-dissipative too (second order).
+ifem_add_test(NAME solid_beam_generalized_alpha SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/beam_dynamic.prm
+       --set "Output/Write fields=false"
+       --set "Solid/Time integration/Scheme=generalized-alpha"
+       --set "Solid/Time integration/Spectral radius=1"
+       --check-energy 1e-3 --check-period tip_uy=3.2757:0.033)

@@ -103,7 +103,10 @@ namespace ifem
       void
       initialize_dynamics();
 
-      /** One Newmark step of size @p dt from the current state. */
+      /**
+       * One Newmark (or generalized-alpha, Chung & Hulbert 1993) step of
+       * size @p dt from the current state.
+       */
       void
       do_time_step(const double dt);
 
@@ -300,6 +303,7 @@ namespace ifem
       double                         dt, end_time;
       unsigned int                   n_load_steps, max_halvings;
       double                         newmark_beta, newmark_gamma;
+      double                         alpha_m = 0., alpha_f = 0.;
       unsigned int                   max_newton;
       double                         newton_rel_tol, newton_abs_tol;
       std::string                    linear_solver, direct_solver_type;
