@@ -14,3 +14,28 @@ ifem_add_test(NAME fluid_convergence_beltrami_3d SOURCE convergence.cc COMPONENT
 ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_convergence_beltrami_3d_long SOURCE convergence.cc COMPONENTS base fluid ARGS 3 long LABELS benchmark TIMEOUT 3600)
+# The cavity scene as shipped, against Ghia's table (reads the NAME.csv line
+# probes the driver wrote).
+ifem_add_test(NAME fluid_cavity_ghia SOURCE cavity_ghia.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm)
+# A coarse cavity as a regression test of the line probe, 1 and 2 ranks
+# against the same stored file to 1e-8 (so they agree with each other).
+ifem_add_prm_test(NAME fluid_cavity_coarse PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Mesh/Global refinements=5" --set "Linear solver/Tolerance=1e-12"
+  RESULT output-cavity/vertical_centerline.csv
+  EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cavity_coarse.csv NUMDIFF_REL 1e-14 NUMDIFF_ABS 1e-8)
+ifem_add_prm_test(NAME fluid_cavity_coarse.mpirun2 PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm MPI 2
+  ARGS --set "Mesh/Global refinements=5" --set "Linear solver/Tolerance=1e-12"
+  RESULT output-cavity/vertical_centerline.csv
+  EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cavity_coarse.csv NUMDIFF_REL 1e-14 NUMDIFF_ABS 1e-8)
+# Bad input stops before any work, naming the entry.
+ifem_add_prm_test(NAME fluid_bad_viscosity PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Physical properties/Viscosity=-1"
+  EXPECT_FAILURE "Viscosity")
+ifem_add_prm_test(NAME fluid_bad_velocity_function PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Boundary conditions/Boundary condition 1/Pressure=sin(q)" --set "Boundary conditions/Boundary condition 1/Type=pressure"
+  EXPECT_FAILURE "Boundary conditions/Boundary condition 1/Pressure")
+ifem_add_prm_test(NAME fluid_bad_boundary_id PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Boundary conditions/Boundary condition 1/Boundary ids=7"
+  EXPECT_FAILURE "Boundary condition 1/Boundary ids: the mesh has no boundary id 7")
+ifem_add_prm_test(NAME fluid_bad_entry PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_entry.prm
+  EXPECT_FAILURE "Viscosty")
