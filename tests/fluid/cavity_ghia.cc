@@ -57,7 +57,7 @@ main(int argc, char **argv)
   if (argc < 2)
     return 1;
   std::vector<std::pair<std::string, std::string>> overrides
-    = {{"Output/Output directory", "output"}};
+    = {{"Output/Output directory", "results"}};
   for (int i = 2; i < argc; ++i)
     {
       const std::string a  = argv[i];
@@ -90,8 +90,8 @@ main(int argc, char **argv)
                                                       {{0.2344, 0.17527}},
                                                       {{0.1563, 0.16077}},
                                                       {{0.0625, 0.09233}}};
-  auto vertical   = read_csv("output/vertical_centerline.csv");
-  auto horizontal = read_csv("output/horizontal_centerline.csv");
+  auto vertical   = read_csv("results/vertical_centerline.csv");
+  auto horizontal = read_csv("results/horizontal_centerline.csv");
   std::cout << std::fixed << std::setprecision(5);
   double max_error = 0;
   for (const auto &[y, u_ref] : u_table)
