@@ -539,6 +539,9 @@ namespace ifem
       std::vector<SymmetricTensor<2, dim>> FtG(n_dofs), CFtG(n_dofs);
       Vector<double>                       g_value(dim), t_value(dim);
       std::string                          inverted;
+      std::vector<unsigned int>            component(n_dofs);
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        component[i] = fe.system_to_component_index(i).first;
 
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
@@ -584,19 +587,34 @@ namespace ifem
                     r += rho * (acc[q] * N[i]);
                   cell_rhs(i) -= r * JxW;
                 }
+              // The volume tangent is symmetric: fill the lower half. A shape
+              // function of the FESystem has one nonzero component, so the
+              // geometric and mass terms only couple equal components.
               if (matrix)
                 for (unsigned int i = 0; i < n_dofs; ++i)
-                  for (unsigned int j = 0; j < n_dofs; ++j)
-                    {
-                      double k = 0;
-                      if (stiffness)
-                        k += scalar_product(Grad[i], Grad[j] * S)
-                             + CFtG[i] * FtG[j];
-                      if (mass_coefficient != 0.)
-                        k += mass_coefficient * rho * (N[i] * N[j]);
-                      cell_matrix(i, j) += k * JxW;
-                    }
+                  {
+                    const unsigned int   ci      = component[i];
+                    const Tensor<1, dim> SgradNi = S * Grad[i][ci];
+                    for (unsigned int j = 0; j <= i; ++j)
+                      {
+                        double k = 0;
+                        if (stiffness)
+                          k += CFtG[i] * FtG[j];
+                        if (component[j] == ci)
+                          {
+                            if (stiffness)
+                              k += SgradNi * Grad[j][ci];
+                            k += mass_coefficient * rho * N[i][ci] * N[j][ci];
+                          }
+                        cell_matrix(i, j) += k * JxW;
+                      }
+                  }
             }
+
+          if (matrix)
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              for (unsigned int j = i + 1; j < n_dofs; ++j)
+                cell_matrix(i, j) = cell_matrix(j, i);
 
           if (cell->at_boundary() && (!traction.empty() || !pressure.empty()))
             for (const auto f : cell->face_indices())

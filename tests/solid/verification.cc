@@ -242,6 +242,56 @@ convergence(const unsigned int degree)
                           0.1);
 }
 
+// A square under a follower pressure p on its right and top edges, with
+// symmetry conditions on the left and bottom: the exact solution is a
+// uniform stretch x = s X with Cauchy stress -p I. For the compressible
+// neo-Hookean law in plane strain, sigma_xx = (mu (s^2 - 1) + 2 lambda ln s)
+// / s^2 = -p gives s. A dead load P N = -p N would give a different s.
+void
+pressure_test()
+{
+  const double mu = 1., lambda = 1.5, p = 0.3; // nu = 0.3
+  double       s = 1.;
+  for (unsigned int it = 0; it < 50; ++it)
+    {
+      const double f
+        = (mu * (s * s - 1.) + 2. * lambda * std::log(s)) / (s * s) + p;
+      const double df
+        = (2. * mu * s + 2. * lambda / s) / (s * s)
+          - 2. * (mu * (s * s - 1.) + 2. * lambda * std::log(s)) / (s * s * s);
+      s -= f / df;
+    }
+  std::ostringstream t;
+  t << "subsection Mesh\n set Grid generator = subdivided_hyper_rectangle\n"
+    << " set Grid arguments = 3, 3 : 0, 0 : 1, 1 : true\nend\n"
+    << "subsection Solid\n set Material = neo-Hookean\n"
+    << " set Shear modulus = 1\n set Poisson ratio = 0.3\n"
+    << " set Mesh transformation = x + 0.05*sin(pi*x)*sin(pi*y); y\n"
+    << " set Dirichlet boundaries = 0 : 0; 0 : x | 2 : 0; 0 : y\n"
+    << " set Pressure boundaries = 1 : " << p << " | 3 : " << p << "\n"
+    << " subsection Time integration\n  set Load steps = 2\n end\n"
+    << " subsection Solver\n  set Newton relative tolerance = 1e-12\n"
+    << "  set Linear solver = gmres\n  set Linear tolerance = 1e-13\n end\n"
+    << "end\n";
+  ParameterHandler prm;
+  auto             solid = make_solid<2>(prm, t.str());
+  solid->solve_static();
+  double     err = 0;
+  const auto X   = solid->reference_positions();
+  const auto x   = solid->current_positions();
+  for (unsigned int n = 0; n < X.size(); ++n)
+    err = std::max(err, (x[n] - s * X[n]).norm());
+  std::cout << "follower pressure: stretch s = " << s << ", max |x - s X| "
+            << (err < 1e-9 ? "< 1e-9" : "LARGE")
+            << ", Newton iterations of the last step "
+            << (solid->last_newton_iterations <= 6 ? "<= 6" : "> 6")
+            << std::endl;
+  ifem_tests::check_close("follower pressure: x = s X", err, 0., 1e-9);
+  // the consistent load stiffness: Newton converges quadratically
+  ifem_tests::check("follower pressure: Newton iterations <= 6",
+                    solid->last_newton_iterations <= 6);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -249,6 +299,7 @@ main(int argc, char **argv)
   patch_test<2>(1);
   patch_test<2>(2);
   patch_test<3>(1);
+  pressure_test();
   convergence(1);
   convergence(2);
   return ifem_tests::exit_code();
