@@ -10,6 +10,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/numerics/vector_tools_evaluate.h>
 
@@ -433,6 +434,67 @@ namespace ifem
 
 
     template <int dim>
+    struct Monitors<dim>::PointCache
+    {
+      const Triangulation<dim>                       *triangulation = nullptr;
+      const Mapping<dim>                             *mapping       = nullptr;
+      std::vector<Point<dim>>                         points;
+      bool                                            valid = false;
+      Utilities::MPI::RemotePointEvaluation<dim>      evaluation;
+      std::vector<boost::signals2::scoped_connection> connections;
+    };
+
+
+
+    template <int dim>
+    std::vector<Tensor<1, dim + 1>>
+    Monitors<dim>::cached_point_values(
+      const Mapping<dim>                  &mapping,
+      const DoFHandler<dim>               &dof_handler,
+      const TrilinosWrappers::MPI::Vector &solution,
+      const std::vector<Point<dim>>       &points,
+      const std::vector<std::string>      &what) const
+    {
+      check_element(dof_handler);
+      const auto &tria = dof_handler.get_triangulation();
+      // The decision to set up again depends only on data that are the same
+      // on all ranks (the signals fire on all ranks), so all ranks take part
+      // in the collective reinit() together.
+      if (!point_cache || !point_cache->valid
+          || point_cache->triangulation != &tria
+          || point_cache->mapping != &mapping || point_cache->points != points)
+        {
+          auto cache           = std::make_shared<PointCache>();
+          cache->triangulation = &tria;
+          cache->mapping       = &mapping;
+          cache->points        = points;
+          cache->evaluation.reinit(points, tria, mapping);
+          for (unsigned int i = 0; i < points.size(); ++i)
+            if (!cache->evaluation.point_found(i))
+              throw InputError(what[i] + ": the point "
+                               + point_string(points[i])
+                               + " is outside the fluid domain");
+          PointCache *raw     = cache.get();
+          const auto  dropped = [raw]() { raw->valid = false; };
+          auto       &signals = const_cast<Triangulation<dim> &>(tria).signals;
+          cache->connections.emplace_back(signals.any_change.connect(dropped));
+          cache->connections.emplace_back(
+            signals.mesh_movement.connect(dropped));
+          cache->connections.emplace_back(
+            signals.post_distributed_repartition.connect(dropped));
+          cache->connections.emplace_back(
+            signals.post_distributed_load.connect(dropped));
+          cache->valid = true;
+          point_cache  = cache;
+        }
+      return VectorTools::point_values<dim + 1>(point_cache->evaluation,
+                                                dof_handler,
+                                                solution);
+    }
+
+
+
+    template <int dim>
     void
     Monitors<dim>::check_points(const Mapping<dim>    &mapping,
                                 const DoFHandler<dim> &dof_handler) const
@@ -689,7 +751,7 @@ namespace ifem
       if (points.empty())
         return;
       const auto values
-        = point_values(mapping, dof_handler, solution, points, what);
+        = cached_point_values(mapping, dof_handler, solution, points, what);
 
       unsigned int next = 0;
       if (pressure_difference)

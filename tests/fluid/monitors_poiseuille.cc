@@ -424,6 +424,39 @@ main(int argc, char **argv)
         out << "  " << name << ": drag " << stats.last_value("drag")
             << ", lift " << stats.last_value("lift") << "\n";
       }
+    // the same triangulation refined once more: the cached point location
+    // of evaluate() must be dropped (refinement renumbers the cells)
+    tria.refine_global(1);
+    dof_handler.distribute_dofs(fe);
+    const auto finer = interpolate(mapping, dof_handler, couette);
+    const FunctionFromFunctionObjects<2> shifted(
+      {[&](const Point<2> &x) { return gamma * x[1] + x[0] * x[0]; },
+       [](const Point<2> &) { return 0.; },
+       [&](const Point<2> &) { return p0; }});
+    const auto shifted_solution = interpolate(mapping, dof_handler, shifted);
+    variational.evaluate(mapping, dof_handler, finer, nullptr, rho, mu, stats);
+    stats.end_row();
+    ifem_tests::check_close("Couette a_u after refinement",
+                            stats.last_value("a_u"),
+                            gamma * 0.7,
+                            tol);
+    variational.evaluate(mapping,
+                         dof_handler,
+                         shifted_solution,
+                         nullptr,
+                         rho,
+                         mu,
+                         stats);
+    stats.end_row();
+    // x^2 interpolated on cells of width 1/16 there (1/8 before)
+    ifem_tests::check_close("u = gamma y + x^2: a_u after refinement",
+                            stats.last_value("a_u"),
+                            gamma * 0.7 + 0.09 + 0.05 * (0.25 + 1. / 16 - 0.3),
+                            tol);
+    ifem_tests::check_close("u = gamma y + x^2: corner_u after refinement",
+                            stats.last_value("corner_u"),
+                            gamma * 1 + 4,
+                            tol);
   }
 
   if (root)

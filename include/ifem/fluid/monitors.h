@@ -17,6 +17,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -223,6 +224,22 @@ namespace ifem
 
       std::vector<PointProbe> point_probes;
       std::vector<LineProbe>  line_probes;
+
+      /**
+       * The point location of evaluate(), kept between calls (locating the
+       * points costs more than evaluating all monitors) and dropped when
+       * the triangulation changes (refinement, repartition, mesh movement)
+       * or another triangulation or mapping is passed.
+       */
+      struct PointCache;
+      mutable std::shared_ptr<PointCache> point_cache;
+
+      std::vector<Tensor<1, dim + 1>>
+      cached_point_values(const Mapping<dim>                  &mapping,
+                          const DoFHandler<dim>               &dof_handler,
+                          const TrilinosWrappers::MPI::Vector &solution,
+                          const std::vector<Point<dim>>       &points,
+                          const std::vector<std::string>      &what) const;
     };
   } // namespace fluid
 } // namespace ifem
