@@ -2,7 +2,8 @@
 // - points 2h away from the walls of a uniform mesh: every kernel
 //   reproduces linear fields there, so all converge at order 2; fe has the
 //   smallest error (the narrowest support);
-// - all points (walls included) on a graded mesh: fe and rkpm still
+// - all points (walls included) on a graded and an adaptively refined
+//   mesh: fe and rkpm still
 //   converge at order 2 with fe < rkpm, while peskin4, which does not
 //   reproduce constants next to a wall or where h varies, has an O(1)
 //   error that does not converge, so fe < rkpm < peskin4.
@@ -95,7 +96,9 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   run<2>(MeshKind::uniform, true, 5);
   run<2>(MeshKind::graded, false, 5);
+  run<2>(MeshKind::adaptive, false, 5);
   run<3>(MeshKind::uniform, true, 4);
   run<3>(MeshKind::graded, false, 4);
+  run<3>(MeshKind::adaptive, false, 4);
   return ifem_tests::exit_code();
 }

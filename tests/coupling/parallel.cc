@@ -9,8 +9,8 @@
 //   gives what a fresh transfer gives;
 // - prints the point values and vector norms, compared by numdiff with the
 //   stored output of the serial run.
-// Adaptively refined mesh (hanging nodes) with Dirichlet walls, 2d and 3d,
-// all three kernels.
+// Graded and adaptively refined (hanging nodes) meshes with Dirichlet
+// walls, 2d and 3d, all three kernels.
 #include <deal.II/fe/mapping_q1.h>
 
 #include <iomanip>
@@ -68,7 +68,9 @@ namespace
 
   template <int dim>
   void
-  run(const unsigned int level, const unsigned int n_points)
+  run(const MeshKind     kind,
+      const unsigned int level,
+      const unsigned int n_points)
   {
     const MPI_Comm     comm   = MPI_COMM_WORLD;
     const unsigned int rank   = Utilities::MPI::this_mpi_process(comm);
@@ -88,14 +90,15 @@ namespace
       for (unsigned int d = 0; d < dim; ++d)
         moved[i][d] = 0.5 + 0.98 * (points[i][d] - 0.5) + 0.01 * u(gen);
 
-    Fluid<dim> fluid(MeshKind::adaptive, level, true, true, comm);
-    Fluid<dim> serial(MeshKind::adaptive, level, true, true, MPI_COMM_SELF);
+    Fluid<dim> fluid(kind, level, true, true, comm);
+    Fluid<dim> serial(kind, level, true, true, MPI_COMM_SELF);
     const auto v        = fluid.field(&field<dim>);
     const auto v_serial = serial.field(&field<dim>);
 
     for (const std::string kernel : {"rkpm", "fe", "peskin4"})
       {
-        const std::string what = std::to_string(dim) + "d " + kernel;
+        const std::string what
+          = std::to_string(dim) + "d " + mesh_name(kind) + " " + kernel;
         ifem::coupling::Transfer<dim> transfer(kernel), reference(kernel);
         transfer.reinit(fluid.dof_handler, fluid.constraints, points);
         reference.reinit(serial.dof_handler, serial.constraints, points);
@@ -195,7 +198,10 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  run<2>(4, 60);
-  run<3>(3, 30);
+  for (const MeshKind kind : {MeshKind::graded, MeshKind::adaptive})
+    {
+      run<2>(kind, 4, 60);
+      run<3>(kind, 3, 30);
+    }
   return ifem_tests::exit_code();
 }
