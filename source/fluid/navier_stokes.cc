@@ -468,6 +468,46 @@ namespace ifem
                 const double tau_c
                   = params.lsic ? rho * tau_lsic(u_norm, h, nu) : 0.;
 
+                // d tau / du: with S = sum_a |u.grad N_a| the element length
+                // is h = 2|u|/S, so tau_SUPG^-2 = (2/dt)^2 + S^2 + D^2 with
+                // D = nu S^2/|u|^2, and tau_LSIC/rho = |u|^2/S (Re_h > 3) or
+                // |u|^4/(3 nu S^2) (Re_h <= 3); S is piecewise linear in u.
+                // Without these terms Newton converges only linearly where
+                // tau is advection dominated. Only when tau follows the
+                // evaluation point; zero where h falls back to the diameter.
+                Tensor<1, dim> dtau_du, dtau_c_du;
+                if (assemble_matrix && stabilization_point == nullptr
+                    && params.tau_derivative && h != diameter)
+                  {
+                    Tensor<1, dim> g;
+                    double         S = 0;
+                    for (const auto &grad_N : scalar_grads)
+                      {
+                        const double c = u_stab[q] * grad_N;
+                        S += std::abs(c);
+                        g += (c > 0 ? 1. : (c < 0 ? -1. : 0.)) * grad_N;
+                      }
+                    const double         n2 = u_norm * u_norm;
+                    const double         D  = nu * S * S / n2;
+                    const Tensor<1, dim> dD
+                      = nu
+                        * (2. * S / n2 * g
+                           - 2. * S * S / (n2 * n2) * u_stab[q]);
+                    if (params.supg || params.pspg)
+                      dtau_du
+                        = -0.5 * tau * tau * tau * (2. * S * g + 2. * D * dD);
+                    if (params.lsic)
+                      {
+                        if (n2 / (nu * S) > 3.)
+                          dtau_c_du
+                            = rho * (2. / S * u_stab[q] - n2 / (S * S) * g);
+                        else
+                          dtau_c_du = rho / (3. * nu)
+                                      * (4. * n2 / (S * S) * u_stab[q]
+                                         - 2. * n2 * n2 / (S * S * S) * g);
+                      }
+                  }
+
                 Tensor<1, dim> f;
                 if (body_force)
                   for (unsigned int d = 0; d < dim; ++d)
@@ -519,6 +559,13 @@ namespace ifem
                                 + (grad_phi_u[i] * phi_u[j]) * r_m);
                         a += tau_p / rho * grad_phi_p[i] * dr_m;
                         a += tau_c * div_phi_u[j] * div_phi_u[i];
+                        a += (dtau_c_du * phi_u[j]) * div_u * div_phi_u[i];
+                        const double dtau = dtau_du * phi_u[j];
+                        if (dtau != 0.)
+                          a += dtau
+                               * ((params.supg ? supg_test * r_m : 0.)
+                                  + (params.pspg ? grad_phi_p[i] * r_m / rho
+                                                 : 0.));
                         cell_matrix(i, j) += a * JxW;
                       }
                   }

@@ -130,6 +130,11 @@ namespace ifem
                         Patterns::Bool(),
                         "Without PSPG, Q1Q1 is not inf-sup stable.");
       prm.declare_entry("LSIC", "true", Patterns::Bool(), "");
+      prm.declare_entry("Tau derivative",
+                        "true",
+                        Patterns::Bool(),
+                        "Include d tau/du (SUPG, PSPG, LSIC) in the Newton Jacobian "
+                        "(quadratic convergence where tau is advective).");
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");
@@ -345,6 +350,7 @@ namespace ifem
       supg = prm.get_bool("SUPG");
       pspg = prm.get_bool("PSPG");
       lsic = prm.get_bool("LSIC");
+      tau_derivative = prm.get_bool("Tau derivative");
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");

@@ -1,10 +1,10 @@
 // The assembled Jacobian of NavierStokes<dim> against central finite
 // differences of its residual, at a random state with random old solutions
-// (BDF2), on a mesh with hanging nodes and Dirichlet rows, with SUPG, PSPG
-// and LSIC on. tau and the element length are frozen at the base state
-// (the documented approximation: d tau/dU is left out of the Jacobian), so
-// the two must agree to finite-difference accuracy; with tau following the
-// state the difference is printed to show the size of what is left out.
+// (BDF2), on a mesh with hanging nodes and Dirichlet rows, SUPG + PSPG +
+// LSIC: (1) with tau frozen at the base state; (2) with tau following the
+// state and d tau/du (through |u| and the flow-direction element length) in
+// the Jacobian. Both must agree to finite-difference accuracy. (3) Leaving
+// d tau/du out must show, so the test can tell a wrong Jacobian.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
@@ -18,10 +18,9 @@ using namespace dealii;
 using namespace ifem::fluid;
 
 template <int dim>
-void
-test()
+NavierStokesParameters
+make_parameters()
 {
-  const MPI_Comm         comm = MPI_COMM_WORLD;
   NavierStokesParameters params;
   params.density                 = 2.;
   params.viscosity               = 0.01;
@@ -49,7 +48,17 @@ test()
   outflow.name               = "outflow/";
   params.boundary_conditions = {wall, inflow, outflow};
   params.body_force          = dim == 2 ? "x; y*y" : "x; y*y; z";
+  return params;
+}
 
+// max over random directions w of |J w - FD(w)| / |J w|, the Jacobian
+// assembled at a random state u; with @p frozen, tau is computed from u
+// for the Jacobian and for every residual of the finite differences.
+template <int dim>
+double
+mismatch(const NavierStokesParameters &params, const bool frozen)
+{
+  const MPI_Comm    comm = MPI_COMM_WORLD;
   NavierStokes<dim> ns(comm, params);
   ns.make_mesh();
   ns.setup();
@@ -73,72 +82,80 @@ test()
                        random_vector(ns.get_constraints()));
   ns.set_time_discretization({{1.5, -2., 0.5}}, 0.1);
 
-  ns.assemble(u, true, &u);
+  ns.assemble(u, true, frozen ? &u : nullptr);
   TrilinosWrappers::SparseMatrix J;
   J.copy_from(ns.get_system_matrix());
 
-  const double eps = 1e-6;
-  for (const bool frozen : {true, false})
+  const double eps     = 1e-6;
+  double       max_rel = 0;
+  for (unsigned int trial = 0; trial < 3; ++trial)
     {
-      double max_rel = 0;
-      for (unsigned int trial = 0; trial < 3; ++trial)
-        {
-          const TrilinosWrappers::MPI::Vector w
-            = random_vector(ns.get_zero_constraints());
-          TrilinosWrappers::MPI::Vector w_owned(ns.locally_owned_dofs(), comm);
-          w_owned = w;
-          TrilinosWrappers::MPI::Vector Jw(ns.locally_owned_dofs(), comm);
-          J.vmult(Jw, w_owned);
+      const TrilinosWrappers::MPI::Vector w
+        = random_vector(ns.get_zero_constraints());
+      TrilinosWrappers::MPI::Vector w_owned(ns.locally_owned_dofs(), comm);
+      w_owned = w;
+      TrilinosWrappers::MPI::Vector Jw(ns.locally_owned_dofs(), comm);
+      J.vmult(Jw, w_owned);
 
-          TrilinosWrappers::MPI::Vector up(ns.locally_owned_dofs(), comm),
-            um(ns.locally_owned_dofs(), comm);
-          TrilinosWrappers::MPI::Vector state(ns.locally_owned_dofs(),
-                                              ns.locally_relevant_dofs(),
-                                              comm);
-          up = u;
-          up.add(eps, w_owned);
-          state = up;
-          ns.assemble(state, false, frozen ? &u : nullptr);
-          TrilinosWrappers::MPI::Vector rp = ns.get_system_rhs();
-          um                               = u;
-          um.add(-eps, w_owned);
-          state = um;
-          ns.assemble(state, false, frozen ? &u : nullptr);
-          TrilinosWrappers::MPI::Vector fd = ns.get_system_rhs();
-          // system_rhs = -R: dR/dU w = -(rhs(u + eps w) - rhs(u - eps w)) /
-          // 2eps
-          fd -= rp;
-          fd *= 1. / (2. * eps);
+      TrilinosWrappers::MPI::Vector up(ns.locally_owned_dofs(), comm),
+        um(ns.locally_owned_dofs(), comm);
+      TrilinosWrappers::MPI::Vector state(ns.locally_owned_dofs(),
+                                          ns.locally_relevant_dofs(),
+                                          comm);
+      up = u;
+      up.add(eps, w_owned);
+      state = up;
+      ns.assemble(state, false, frozen ? &u : nullptr);
+      TrilinosWrappers::MPI::Vector rp = ns.get_system_rhs();
+      um                               = u;
+      um.add(-eps, w_owned);
+      state = um;
+      ns.assemble(state, false, frozen ? &u : nullptr);
+      TrilinosWrappers::MPI::Vector fd = ns.get_system_rhs();
+      // system_rhs = -R: dR/dU w = -(rhs(u + eps w) - rhs(u - eps w)) / 2eps
+      fd -= rp;
+      fd *= 1. / (2. * eps);
 
-          // Constrained rows carry the matrix diagonal but no residual:
-          // compare the free rows only.
-          TrilinosWrappers::MPI::Vector diff = Jw;
-          diff -= fd;
-          for (const auto i : ns.locally_owned_dofs())
-            if (ns.get_zero_constraints().is_constrained(i))
-              {
-                diff[i] = 0;
-                Jw[i]   = 0;
-              }
-          diff.compress(VectorOperation::insert);
-          Jw.compress(VectorOperation::insert);
-          max_rel = std::max(max_rel, diff.l2_norm() / Jw.l2_norm());
-        }
-      if (Utilities::MPI::this_mpi_process(comm) == 0)
-        std::cout << dim << "d, " << ns.get_dof_handler().n_dofs()
-                  << " DoFs, tau " << (frozen ? "frozen" : "following u")
-                  << ": max |J w - FD| / |J w| = " << max_rel << std::endl;
-      if (frozen)
-        ifem_tests::check(std::to_string(dim)
-                            + "d Jacobian = finite differences (tau frozen)",
-                          max_rel < 1e-6);
-      else
-        // What d tau/dU contributes: clearly larger than FD noise, which
-        // shows that the comparison above can tell a wrong Jacobian.
-        ifem_tests::check(std::to_string(dim)
-                            + "d: the omitted d tau/dU is visible",
-                          max_rel > 1e-5);
+      // Constrained rows carry the matrix diagonal but no residual:
+      // compare the free rows only.
+      TrilinosWrappers::MPI::Vector diff = Jw;
+      diff -= fd;
+      for (const auto i : ns.locally_owned_dofs())
+        if (ns.get_zero_constraints().is_constrained(i))
+          {
+            diff[i] = 0;
+            Jw[i]   = 0;
+          }
+      diff.compress(VectorOperation::insert);
+      Jw.compress(VectorOperation::insert);
+      max_rel = std::max(max_rel, diff.l2_norm() / Jw.l2_norm());
     }
+  return max_rel;
+}
+
+template <int dim>
+void
+test()
+{
+  const bool root     = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const std::string d = std::to_string(dim) + "d: ";
+
+  // 1. tau frozen, SUPG + PSPG + LSIC: the Jacobian is exact.
+  NavierStokesParameters params = make_parameters<dim>();
+  const double           frozen = mismatch<dim>(params, true);
+  // 2. tau following u, with d tau/du in the Jacobian: exact again.
+  const double following = mismatch<dim>(params, false);
+  // 3. The same without d tau/du: the difference must be visible, which
+  //    shows that the comparisons above can tell a wrong Jacobian.
+  params.tau_derivative = false;
+  const double without  = mismatch<dim>(params, false);
+  if (root)
+    std::cout << d << "max |J w - FD| / |J w|: tau frozen " << frozen
+              << "; tau(u) with d tau/du " << following << "; without d tau/du "
+              << without << std::endl;
+  ifem_tests::check(d + "Jacobian = FD with tau frozen", frozen < 1e-6);
+  ifem_tests::check(d + "Jacobian = FD with d tau/du", following < 1e-6);
+  ifem_tests::check(d + "omitting d tau/du is visible", without > 1e-4);
 }
 
 int

@@ -97,6 +97,9 @@ namespace ifem
       bool supg = true;
       bool pspg = true;
       bool lsic = true;
+      /** `Stabilization/Tau derivative`: include d tau/du (SUPG, PSPG,
+          LSIC, through |u| and the element length) in the Jacobian. */
+      bool tau_derivative = true;
 
       /** `Nonlinear solver` */
       double       newton_tolerance          = 1e-9;
