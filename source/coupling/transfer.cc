@@ -588,11 +588,32 @@ namespace ifem
             {
               const auto &cell = point_cell[i];
               cell->get_dof_indices(dofs);
-              const Point<dim> &xi = point_unit[i];
-              Tensor<2, dim>    jacobian;
-              for (unsigned int v = 0; v < n_vertices; ++v)
-                jacobian
-                  += outer_product(cell->vertex(v), q1.shape_grad(v, xi));
+              // The inverse map of a non-affine cell is only iterated to a
+              // tolerance; polish it by Newton steps on the Q1 map so that
+              // sum_J N_J(xi) x_J = x holds to round-off (the reproduction
+              // property of fe); affine cells need no step.
+              Point<dim>    &xi = point_unit[i];
+              Tensor<2, dim> jacobian;
+              for (unsigned int it = 0; it < 4; ++it)
+                {
+                  Point<dim> x;
+                  jacobian = Tensor<2, dim>();
+                  for (unsigned int v = 0; v < n_vertices; ++v)
+                    {
+                      x += q1.shape_value(v, xi) * cell->vertex(v);
+                      jacobian
+                        += outer_product(cell->vertex(v), q1.shape_grad(v, xi));
+                    }
+                  const Tensor<1, dim> residual = points[i] - x;
+                  if (residual.norm()
+                      <= 1e-15 * (points[i].norm() + cell->diameter()))
+                    break;
+                  xi += invert(jacobian) * residual;
+                  jacobian = Tensor<2, dim>();
+                  for (unsigned int v = 0; v < n_vertices; ++v)
+                    jacobian
+                      += outer_product(cell->vertex(v), q1.shape_grad(v, xi));
+                }
               const Tensor<2, dim> inverse_transpose
                 = transpose(invert(jacobian));
               for (unsigned int v = 0; v < n_vertices; ++v)

@@ -5,6 +5,8 @@
 // fluid's FESystem(Q1^dim, Q1) and on a plain FESystem(Q1^dim). Peskin's
 // kernel reproduces both only on a uniform mesh away from the boundary: that
 // is checked too, as is its failure next to the boundary.
+#include <deal.II/grid/grid_tools.h>
+
 #include <iomanip>
 #include <iostream>
 
@@ -66,6 +68,47 @@ namespace
               ifem_tests::check_close(what + " sum phi x_J", e1, 0., 1e-12);
             }
         }
+
+    // A randomly distorted mesh (non-affine cells, boundary kept): the
+    // reproduction holds whatever the cell shapes, and the fe gradient
+    // (through the Jacobian of the Q1 map at the point) is exact for a
+    // linear field.
+    {
+      Fluid<dim> fluid(MeshKind::uniform, level);
+      GridTools::distort_random(0.25, fluid.tria, true, 7);
+      fluid.dof_handler.distribute_dofs(fluid.fe);
+      fluid.owned = fluid.dof_handler.locally_owned_dofs();
+      fluid.relevant
+        = DoFTools::extract_locally_relevant_dofs(fluid.dof_handler);
+      fluid.constraints.clear();
+      fluid.constraints.reinit(fluid.relevant);
+      fluid.constraints.close();
+      Tensor<2, dim> A;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = 0; j < dim; ++j)
+          A[i][j] = 1. + i - 2. * j;
+      const auto v = fluid.field([&](const Point<dim> &x) { return A * x; });
+      for (const std::string name : {"rkpm", "fe"})
+        {
+          ifem::coupling::Transfer<dim> transfer(name);
+          transfer.reinit(fluid.dof_handler, fluid.constraints, points);
+          const auto [e0, e1] = reproduction_error(transfer);
+          std::vector<Tensor<2, dim>> g;
+          transfer.interpolate_gradient(v, g);
+          double eg = 0;
+          for (const auto &gi : g)
+            eg = std::max(eg, (gi - A).norm());
+          const std::string what = std::to_string(dim) + "d distorted " + name;
+          std::cout << std::left << std::setw(36) << what
+                    << " max|sum phi - 1| = " << std::scientific
+                    << std::setprecision(2) << e0
+                    << "  max|sum phi (x_J - x)| = " << e1
+                    << "  gradient error = " << eg << std::endl;
+          ifem_tests::check_close(what + " sum phi", e0, 0., 1e-12);
+          ifem_tests::check_close(what + " sum phi x_J", e1, 0., 1e-12);
+          ifem_tests::check_close(what + " gradient", eg, 0., 1e-11);
+        }
+    }
 
     // Peskin: exact on a uniform mesh for points 2h away from the boundary
     // (the kernel's moment conditions), not next to the boundary.
