@@ -1,0 +1,1275 @@
+#include <ifem/base/exceptions.h>
+#include <ifem/base/functions.h>
+#include <ifem/base/statistics.h>
+#include <ifem/coupling/transfer.h>
+#include <ifem/fluid/monitors.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/fsi/fsi_problem.h>
+#include <ifem/physics/force_term.h>
+#include <ifem/solid/solid.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace ifem
+{
+  namespace fsi
+  {
+    namespace
+    {
+      std::string
+      trim(const std::string &s)
+      {
+        const auto b = s.find_first_not_of(" \t\n\r");
+        const auto e = s.find_last_not_of(" \t\n\r");
+        return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+      }
+
+      // Top-level subsections a solid may not be named after: its
+      // subsection would merge with theirs.
+      const std::set<std::string> reserved_names = {"Physical properties",
+                                                    "Mesh",
+                                                    "Boundary conditions",
+                                                    "Pressure reference",
+                                                    "Body force",
+                                                    "Initial condition",
+                                                    "Stabilization",
+                                                    "Nonlinear solver",
+                                                    "Linear solver",
+                                                    "Time stepping",
+                                                    "Output",
+                                                    "Monitors",
+                                                    "Coupling",
+                                                    "FSI"};
+
+      std::vector<std::string>
+      split_names(const std::string &list)
+      {
+        std::vector<std::string> names;
+        for (const auto &n : Utilities::split_string_list(list, ','))
+          if (!trim(n).empty())
+            names.push_back(trim(n));
+        return names;
+      }
+
+      // The names in `FSI/Solids` of a parameter file's text; everything
+      // else in the text is skipped.
+      std::vector<std::string>
+      solid_names_in_text(const std::string &text)
+      {
+        ParameterHandler peek;
+        peek.enter_subsection("FSI");
+        peek.declare_entry("Solids", "", Patterns::Anything());
+        peek.leave_subsection();
+        try
+          {
+            peek.parse_input_from_string(text, "", true);
+          }
+        catch (...)
+          {
+            // a syntax error is reported by the strict second pass
+          }
+        peek.enter_subsection("FSI");
+        const std::string list = peek.get("Solids");
+        peek.leave_subsection();
+        return split_names(list);
+      }
+
+      template <int dim>
+      std::string
+      point_string(const Point<dim> &p)
+      {
+        std::ostringstream os;
+        os << "(";
+        for (unsigned int d = 0; d < dim; ++d)
+          os << (d ? ", " : "") << p[d];
+        os << ")";
+        return os.str();
+      }
+
+      template <int dim>
+      double
+      max_norm(const std::vector<Tensor<1, dim>> &v)
+      {
+        double m = 0;
+        for (const auto &x : v)
+          m = std::max(m, x.norm());
+        return m;
+      }
+    } // namespace
+
+    CouplingScheme
+    coupling_scheme_from_name(const std::string &name)
+    {
+      if (name == "explicit")
+        return CouplingScheme::explicit_step;
+      if (name == "subiterated")
+        return CouplingScheme::subiterated;
+      throw InputError("FSI/Coupling scheme: '" + name
+                       + "' is not known (explicit | subiterated)");
+    }
+
+    /** Everything the driver keeps per solid. */
+    template <int dim>
+    struct FSIProblem<dim>::SolidData
+    {
+      std::string                              name;
+      std::unique_ptr<solid::Solid<dim>>       solid;
+      std::unique_ptr<coupling::Transfer<dim>> nodes, qpoints;
+      /** The DoFs of each node (node order of the solid). */
+      std::vector<std::array<types::global_dof_index, dim>> node_dofs;
+      /** Components held fixed by the solid's Dirichlet boundaries. */
+      std::vector<std::array<bool, dim>> fixed;
+      /** v_s^n and v_s^{n-1}. */
+      std::vector<Tensor<1, dim>> v, v_old;
+      /** The last FSI force (Eq. 13a) and its spread image. */
+      std::vector<Tensor<1, dim>>                           force;
+      TrilinosWrappers::MPI::Vector                         spread;
+      std::vector<std::pair<std::string, Point<dim>>>       monitor_points;
+      std::vector<std::unique_ptr<physics::ForceTerm<dim>>> terms;
+      double                                                rho      = 1;
+      double                                                volume_0 = 0;
+      /** Power of the last step: sum f.v_s and F.v. */
+      double power_solid = 0, power_fluid = 0;
+    };
+
+    template <int dim>
+    void
+    FSIProblem<dim>::declare_parameters(ParameterHandler  &prm,
+                                        const std::string &prm_text)
+    {
+      fluid::NavierStokesParameters::declare_parameters(prm);
+      OutputParameters::declare_parameters(prm, "output-fsi");
+      fluid::Monitors<dim>::declare_parameters(prm);
+      coupling::Transfer<dim>::declare_parameters(prm);
+
+      prm.enter_subsection("FSI");
+      prm.declare_entry("Solids",
+                        "",
+                        Patterns::Anything(),
+                        "Comma-separated names of the immersed solids; each "
+                        "NAME has a subsection NAME with its Mesh and Solid "
+                        "entries (as for Problem type = solid).");
+      prm.declare_entry("Coupling scheme",
+                        "explicit",
+                        Patterns::Selection("explicit|subiterated"),
+                        "explicit: the semi-explicit IFEM step of the "
+                        "paper (Section 2.2); subiterated: the step "
+                        "repeated with the force at the new configuration "
+                        "and Aitken relaxation of the solid velocity.");
+      prm.declare_entry("Gravity",
+                        "0, 0, 0",
+                        Patterns::List(Patterns::Double(), 2, 3),
+                        "g; the solids feel (rho_s - rho_f) g (buoyancy "
+                        "included). The fluid pressure is the one without "
+                        "the hydrostatic part rho_f g.x.");
+      prm.declare_entry("Maximum velocity",
+                        "1e3",
+                        Patterns::Double(0.),
+                        "A solid node faster than this means the coupling "
+                        "has blown up: the run stops.");
+      prm.declare_entry("Sub-iteration tolerance",
+                        "1e-6",
+                        Patterns::Double(0.),
+                        "subiterated: stop when max |v_interpolated - v| <= "
+                        "tol max |v_interpolated| + absolute tolerance.");
+      prm.declare_entry("Sub-iteration absolute tolerance",
+                        "1e-10",
+                        Patterns::Double(0.),
+                        "subiterated: see Sub-iteration tolerance.");
+      prm.declare_entry("Max sub-iterations",
+                        "50",
+                        Patterns::Integer(1),
+                        "subiterated: per time step.");
+      prm.declare_entry("Initial relaxation",
+                        "0.5",
+                        Patterns::Double(0., 1.),
+                        "subiterated: Aitken's first relaxation factor.");
+      prm.leave_subsection();
+
+      for (const auto &name : solid_names_in_text(prm_text))
+        {
+          if (reserved_names.count(name))
+            throw InputError("FSI/Solids: '" + name
+                             + "' is the name of a top-level subsection; "
+                               "choose another name for the solid");
+          prm.enter_subsection(name);
+          solid::Solid<dim>::declare_parameters(prm);
+          prm.leave_subsection();
+        }
+    }
+
+    template <int dim>
+    FSIProblem<dim>::FSIProblem(ParameterHandler &prm)
+        : prm(prm)
+        , comm(MPI_COMM_WORLD)
+    {
+      wall_start = MPI_Wtime();
+      fluid_params.parse_parameters(prm, dim);
+      if (fluid_params.time.is_steady())
+        throw InputError("Time stepping/Scheme: an FSI run needs bdf1 or "
+                         "bdf2, not steady");
+      output.parse_parameters(prm);
+      monitors = std::make_unique<fluid::Monitors<dim>>();
+      monitors->parse_parameters(prm);
+
+      prm.enter_subsection("FSI");
+      const auto names = split_names(prm.get("Solids"));
+      scheme           = coupling_scheme_from_name(prm.get("Coupling scheme"));
+      {
+        const auto g = Utilities::string_to_double(
+          Utilities::split_string_list(prm.get("Gravity"), ','));
+        if (g.size() < dim)
+          throw InputError("FSI/Gravity: needs " + std::to_string(dim)
+                           + " components");
+        if (dim == 2 && g.size() == 3 && g[2] != 0.)
+          throw InputError("FSI/Gravity: a 2d run cannot have a z component");
+        for (unsigned int d = 0; d < dim; ++d)
+          gravity[d] = g[d];
+      }
+      max_velocity           = prm.get_double("Maximum velocity");
+      subiteration_tolerance = prm.get_double("Sub-iteration tolerance");
+      const double abs_tol = prm.get_double("Sub-iteration absolute tolerance");
+      subiteration_abs_tolerance = abs_tol;
+      max_subiterations          = prm.get_integer("Max sub-iterations");
+      initial_relaxation         = prm.get_double("Initial relaxation");
+      prm.leave_subsection();
+      if (!(initial_relaxation > 0))
+        throw InputError("FSI/Initial relaxation must be positive");
+
+      std::set<std::string> seen;
+      for (const auto &name : names)
+        {
+          if (!seen.insert(name).second)
+            throw InputError("FSI/Solids: '" + name + "' is named twice");
+          auto s  = std::make_unique<SolidData>();
+          s->name = name;
+          try
+            {
+              prm.enter_subsection(name);
+            }
+          catch (...)
+            {
+              throw InputError("FSI/Solids: no subsection '" + name
+                               + "' was declared (a --set of FSI/Solids "
+                                 "cannot add solids; name them in the file)");
+            }
+          try
+            {
+              // The solid's field files go into a folder of the FSI output.
+              prm.enter_subsection("Output");
+              prm.set("Output directory", output.directory + "/" + name);
+              prm.set("Write fields", output.write_fields);
+              prm.leave_subsection();
+              s->solid = std::make_unique<solid::Solid<dim>>(prm, comm);
+
+              prm.enter_subsection("Solid");
+              s->rho = prm.get_double("Density");
+              for (const auto &item :
+                   Utilities::split_string_list(prm.get("Monitor points"), ';'))
+                {
+                  if (trim(item).empty())
+                    continue;
+                  const auto parts = Utilities::split_string_list(item, ':');
+                  const auto x     = Utilities::string_to_double(
+                    Utilities::split_string_list(parts[1], ','));
+                  Point<dim> p;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    p[d] = x[d];
+                  s->monitor_points.emplace_back(trim(parts[0]), p);
+                }
+              // Fixed components: the boundary ids (and masks) of the
+              // solid's Dirichlet boundaries. IFEM solids move with the
+              // fluid; a clamped part keeps its initial position.
+              std::vector<std::pair<types::boundary_id, std::array<bool, dim>>>
+                clamps;
+              for (const auto &item :
+                   Utilities::split_string_list(prm.get("Dirichlet boundaries"),
+                                                '|'))
+                {
+                  if (trim(item).empty())
+                    continue;
+                  const auto parts = Utilities::split_string_list(item, ':');
+                  std::array<bool, dim> mask;
+                  mask.fill(parts.size() < 3);
+                  if (parts.size() == 3)
+                    for (const char c : parts[2])
+                      if (c >= 'x' && c < 'x' + dim)
+                        mask[c - 'x'] = true;
+                  clamps.emplace_back(Utilities::string_to_int(parts[0]), mask);
+                }
+              prm.leave_subsection();
+              prm.leave_subsection();
+
+              // The node -> DoF map, in the solid's node order (by the
+              // x-component DoF index), and the fixed components.
+              const auto             &dh     = s->solid->get_dof_handler();
+              const auto             &fe     = dh.get_fe();
+              const unsigned int      n_dofs = dh.n_dofs();
+              std::vector<int>        is_node(n_dofs, 0);
+              std::vector<Point<dim>> point_of(n_dofs);
+              std::vector<std::array<types::global_dof_index, dim>> dofs_of(
+                n_dofs);
+              std::vector<std::array<bool, dim>> fixed_of(n_dofs);
+              for (auto &f : fixed_of)
+                f.fill(false);
+              FEValues<dim>                        fv(fe,
+                               Quadrature<dim>(fe.get_unit_support_points()),
+                               update_quadrature_points);
+              std::vector<types::global_dof_index> cd(fe.n_dofs_per_cell());
+              for (const auto &cell : dh.active_cell_iterators())
+                {
+                  fv.reinit(cell);
+                  cell->get_dof_indices(cd);
+                  for (unsigned int i = 0; i < cd.size(); ++i)
+                    if (fe.system_to_component_index(i).first == 0)
+                      {
+                        const unsigned int base
+                          = fe.system_to_component_index(i).second;
+                        is_node[cd[i]]  = 1;
+                        point_of[cd[i]] = fv.quadrature_point(i);
+                        for (unsigned int j = 0; j < cd.size(); ++j)
+                          if (fe.system_to_component_index(j).second == base)
+                            dofs_of[cd[i]]
+                                   [fe.system_to_component_index(j).first]
+                              = cd[j];
+                      }
+                  for (const unsigned int f : cell->face_indices())
+                    if (cell->face(f)->at_boundary())
+                      for (const auto &clamp : clamps)
+                        if (cell->face(f)->boundary_id() == clamp.first)
+                          for (unsigned int i = 0; i < cd.size(); ++i)
+                            if (fe.system_to_component_index(i).first == 0
+                                && fe.has_support_on_face(i, f))
+                              for (unsigned int d = 0; d < dim; ++d)
+                                fixed_of[cd[i]][d]
+                                  = fixed_of[cd[i]][d] || clamp.second[d];
+                }
+              for (unsigned int g = 0; g < n_dofs; ++g)
+                if (is_node[g])
+                  {
+                    s->node_dofs.push_back(dofs_of[g]);
+                    s->fixed.push_back(fixed_of[g]);
+                  }
+              const auto &X = s->solid->reference_positions();
+              AssertThrow(X.size() == s->node_dofs.size(),
+                          ExcMessage("fsi: the solid's node numbering is not "
+                                     "the one this driver expects"));
+              for (unsigned int n = 0; n < X.size(); ++n)
+                AssertThrow(X[n].distance(point_of[s->node_dofs[n][0]])
+                              <= 1e-10 * (1. + X[n].norm()),
+                            ExcMessage("fsi: the solid's node order is not "
+                                       "the one this driver expects"));
+            }
+          catch (const InputError &e)
+            {
+              throw InputError(name + "/" + e.what());
+            }
+          s->nodes = std::make_unique<coupling::Transfer<dim>>(prm);
+          s->qpoints
+            = std::make_unique<coupling::Transfer<dim>>(prm); // same kernel
+          solids.push_back(std::move(s));
+        }
+      ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
+    }
+
+    template <int dim>
+    FSIProblem<dim>::~FSIProblem() = default;
+
+    template <int dim>
+    fluid::NavierStokes<dim> &
+    FSIProblem<dim>::get_fluid()
+    {
+      return *ns;
+    }
+
+    template <int dim>
+    unsigned int
+    FSIProblem<dim>::n_solids() const
+    {
+      return solids.size();
+    }
+
+    template <int dim>
+    solid::Solid<dim> &
+    FSIProblem<dim>::get_solid(const unsigned int i)
+    {
+      AssertIndexRange(i, solids.size());
+      return *solids[i]->solid;
+    }
+
+    template <int dim>
+    const std::string &
+    FSIProblem<dim>::solid_name(const unsigned int i) const
+    {
+      AssertIndexRange(i, solids.size());
+      return solids[i]->name;
+    }
+
+    template <int dim>
+    const std::vector<Tensor<1, dim>> &
+    FSIProblem<dim>::solid_velocities(const unsigned int i) const
+    {
+      AssertIndexRange(i, solids.size());
+      return solids[i]->v;
+    }
+
+    template <int dim>
+    Statistics &
+    FSIProblem<dim>::get_statistics()
+    {
+      return *statistics;
+    }
+
+    template <int dim>
+    double
+    FSIProblem<dim>::time() const
+    {
+      return ns->time();
+    }
+
+    template <int dim>
+    unsigned int
+    FSIProblem<dim>::step_number() const
+    {
+      return ns->step_number();
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::add_force_term(
+      const unsigned int                       i,
+      std::unique_ptr<physics::ForceTerm<dim>> term)
+    {
+      AssertIndexRange(i, solids.size());
+      solids[i]->terms.push_back(std::move(term));
+    }
+
+    template <int dim>
+    Tensor<1, dim>
+    FSIProblem<dim>::fluid_momentum() const
+    {
+      const auto                 &dh = ns->get_dof_handler();
+      const QGauss<dim>           quad(3);
+      FEValues<dim>               fv(ns->get_mapping(),
+                       dh.get_fe(),
+                       quad,
+                       update_values | update_JxW_values);
+      std::vector<Tensor<1, dim>> u(quad.size());
+      Tensor<1, dim>              m;
+      for (const auto &cell : dh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fv.reinit(cell);
+            fv[FEValuesExtractors::Vector(0)]
+              .get_function_values(ns->get_solution(), u);
+            for (unsigned int q = 0; q < quad.size(); ++q)
+              m += u[q] * fv.JxW(q);
+          }
+      return Utilities::MPI::sum(m, comm) * ns->density();
+    }
+
+    template <int dim>
+    Tensor<1, dim>
+    FSIProblem<dim>::solid_excess_momentum(const unsigned int i) const
+    {
+      const SolidData &s  = *solids[i];
+      const auto      &dh = s.solid->get_dof_handler();
+      Vector<double>   v(dh.n_dofs());
+      for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
+        for (unsigned int d = 0; d < dim; ++d)
+          v[s.node_dofs[n][d]] = s.v[n][d];
+      const Quadrature<dim> &quad = s.solid->quadrature();
+      FEValues<dim> fv(dh.get_fe(), quad, update_values | update_JxW_values);
+      std::vector<Tensor<1, dim>> vq(quad.size());
+      Tensor<1, dim>              m;
+      // every rank holds the whole solid: no communication needed
+      for (const auto &cell : dh.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)].get_function_values(v, vq);
+          for (unsigned int q = 0; q < quad.size(); ++q)
+            m += vq[q] * fv.JxW(q);
+        }
+      return (s.rho - ns->density()) * m;
+    }
+
+    template <int dim>
+    Tensor<1, dim>
+    FSIProblem<dim>::total_momentum() const
+    {
+      Tensor<1, dim> m = fluid_momentum();
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        m += solid_excess_momentum(i);
+      return m;
+    }
+
+    template <int dim>
+    std::vector<Point<dim>>
+    FSIProblem<dim>::quadrature_positions(const SolidData &s) const
+    {
+      const auto                 &dh   = s.solid->get_dof_handler();
+      const Quadrature<dim>      &quad = s.solid->quadrature();
+      FEValues<dim>               fv(dh.get_fe(),
+                       quad,
+                       update_values | update_quadrature_points);
+      std::vector<Tensor<1, dim>> uq(quad.size());
+      std::vector<Point<dim>>     x(dh.get_triangulation().n_active_cells()
+                                * quad.size());
+      for (const auto &cell : dh.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)]
+            .get_function_values(s.solid->displacement(), uq);
+          for (unsigned int q = 0; q < quad.size(); ++q)
+            x[cell->active_cell_index() * quad.size() + q]
+              = fv.quadrature_point(q) + uq[q];
+        }
+      return x;
+    }
+
+    template <int dim>
+    double
+    FSIProblem<dim>::min_jacobian(const SolidData &s) const
+    {
+      const auto                 &dh   = s.solid->get_dof_handler();
+      const Quadrature<dim>      &quad = s.solid->quadrature();
+      FEValues<dim>               fv(dh.get_fe(), quad, update_gradients);
+      std::vector<Tensor<2, dim>> G(quad.size());
+      double                      jmin = std::numeric_limits<double>::max();
+      for (const auto &cell : dh.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)]
+            .get_function_gradients(s.solid->displacement(), G);
+          for (unsigned int q = 0; q < quad.size(); ++q)
+            {
+              Tensor<2, dim> F = G[q];
+              for (unsigned int d = 0; d < dim; ++d)
+                F[d][d] += 1.;
+              jmin = std::min(jmin, determinant(F));
+            }
+        }
+      return jmin;
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::locate_solids()
+    {
+      for (auto &s : solids)
+        {
+          const auto x = s->solid->current_positions();
+          s->nodes->reinit(ns->get_dof_handler(),
+                           ns->get_zero_constraints(),
+                           x,
+                           0);
+        }
+    }
+
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    FSIProblem<dim>::compute_fsi_force(SolidData                         &s,
+                                       const std::vector<Tensor<1, dim>> &acc)
+    {
+      const unsigned int n_q = s.solid->quadrature().size();
+      s.qpoints->reinit(ns->get_dof_handler(),
+                        ns->get_zero_constraints(),
+                        quadrature_positions(s),
+                        0);
+      std::vector<Tensor<2, dim>> grad;
+      s.qpoints->interpolate_gradient(ns->get_solution(), grad);
+      const auto grad_v
+        = [&grad, n_q](const unsigned int cell,
+                       const unsigned int q,
+                       const Point<dim> &) { return grad[cell * n_q + q]; };
+
+      std::vector<Tensor<1, dim>> extra;
+      if (!s.terms.empty())
+        {
+          extra.resize(s.v.size());
+          const auto                     x = s.solid->current_positions();
+          const physics::SolidState<dim> state{s.solid->reference_positions(),
+                                               x,
+                                               s.v,
+                                               ns->time(),
+                                               static_cast<unsigned int>(
+                                                 &s - solids.front().get())};
+          for (const auto &term : s.terms)
+            term->add_nodal_forces(state, extra);
+        }
+      const solid::FSIForce<dim> f = s.solid->fsi_force(ns->density(),
+                                                        ns->viscosity(),
+                                                        gravity,
+                                                        acc,
+                                                        grad_v,
+                                                        extra);
+      return f.total;
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::spread_forces(TrilinosWrappers::MPI::Vector &total)
+    {
+      total.reinit(ns->locally_owned_dofs(), comm);
+      for (auto &s : solids)
+        {
+          s->spread.reinit(ns->locally_owned_dofs(), comm);
+          s->nodes->spread(s->force, s->spread);
+          total += s->spread;
+        }
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::interpolate_velocities(
+      std::vector<std::vector<Tensor<1, dim>>> &v)
+    {
+      v.resize(solids.size());
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        {
+          solids[i]->nodes->interpolate(ns->get_solution(), v[i]);
+          for (unsigned int n = 0; n < v[i].size(); ++n)
+            for (unsigned int d = 0; d < dim; ++d)
+              if (solids[i]->fixed[n][d])
+                v[i][n][d] = 0.;
+        }
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::set_positions(SolidData                         &s,
+                                   const Vector<double>              &u_start,
+                                   const std::vector<Tensor<1, dim>> &v,
+                                   const double                       dt)
+    {
+      Vector<double> u = u_start;
+      for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
+        for (unsigned int d = 0; d < dim; ++d)
+          if (!s.fixed[n][d])
+            u[s.node_dofs[n][d]] += dt * v[n][d];
+      s.solid->set_displacement(u);
+      s.solid->set_nodal_velocities(v);
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::check_velocities(
+      const SolidData                   &s,
+      const std::vector<Tensor<1, dim>> &v) const
+    {
+      for (unsigned int n = 0; n < v.size(); ++n)
+        {
+          const double speed = v[n].norm();
+          if (!std::isfinite(speed) || speed > max_velocity)
+            {
+              std::ostringstream os;
+              os << "the velocity of solid '" << s.name << "' at node " << n
+                 << " (reference "
+                 << point_string(s.solid->reference_positions()[n]) << ") is "
+                 << speed
+                 << (std::isfinite(speed) ? " > FSI/Maximum velocity = " : "")
+                 << (std::isfinite(speed) ? std::to_string(max_velocity) : "")
+                 << ": the coupling has blown up";
+              throw SolverFailure(os.str());
+            }
+        }
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::fail(const std::string &what)
+    {
+      std::ostringstream os;
+      os << "fsi: step " << ns->step_number() + 1 << " (from t = " << ns->time()
+         << ", dt = " << fluid_params.time.dt << ", Coupling scheme = "
+         << (scheme == CouplingScheme::explicit_step ? "explicit"
+                                                     : "subiterated")
+         << "): " << what << ". ";
+      if (scheme == CouplingScheme::explicit_step)
+        os << "Try FSI/Coupling scheme = subiterated (stable for large "
+              "density ratios and stiff solids), or a smaller Time "
+              "stepping/Time step.";
+      else
+        os << "Try a smaller Time stepping/Time step, a smaller FSI/Initial "
+              "relaxation or more FSI/Max sub-iterations.";
+      os << " The last good state (t = " << ns->time() << ") is in the output.";
+      try
+        {
+          if (output.write_fields && is_set_up)
+            write_output();
+        }
+      catch (...)
+        {
+          // the failure message matters more than the output
+        }
+      throw SolverFailure(os.str());
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::resolve_fluid(const TrilinosWrappers::MPI::Vector &force,
+                                   unsigned int                        &newton,
+                                   unsigned int                        &linear)
+    {
+      ns->set_external_force(force);
+      const IndexSet               &owned    = ns->locally_owned_dofs();
+      const IndexSet               &relevant = ns->locally_relevant_dofs();
+      TrilinosWrappers::MPI::Vector present(owned, comm), du(owned, comm);
+      TrilinosWrappers::MPI::Vector ghosted(owned, relevant, comm);
+      present          = ns->get_solution();
+      double tolerance = 0;
+      for (unsigned int it = 0;; ++it)
+        {
+          ghosted = present;
+          ns->assemble(ghosted, true);
+          const double residual = ns->get_system_rhs().l2_norm();
+          if (it == 0)
+            tolerance
+              = std::max(fluid_params.newton_tolerance,
+                         fluid_params.newton_relative_tolerance * residual);
+          if (residual <= tolerance)
+            break;
+          if (it >= fluid_params.newton_max_iterations
+              || !std::isfinite(residual))
+            throw SolverFailure("the fluid Newton iteration of a "
+                                "sub-iteration did not converge (residual "
+                                + std::to_string(residual) + ")");
+          du = 0;
+          if (fluid_params.linear_solver
+              == fluid::NavierStokesParameters::LinearSolver::direct)
+            {
+              SolverControl                  control(1, 0);
+              TrilinosWrappers::SolverDirect solver(
+                control,
+                TrilinosWrappers::SolverDirect::AdditionalData(
+                  false,
+                  fluid_params.direct_solver_type));
+              solver.solve(ns->get_system_matrix(), du, ns->get_system_rhs());
+            }
+          else
+            {
+              SolverControl control(fluid_params.linear_max_iterations,
+                                    fluid_params.linear_tolerance * residual);
+              TrilinosWrappers::PreconditionILU ilu;
+              ilu.initialize(ns->get_system_matrix(),
+                             TrilinosWrappers::PreconditionILU::AdditionalData(
+                               fluid_params.ilu_fill));
+              TrilinosWrappers::SolverGMRES solver(
+                control,
+                TrilinosWrappers::SolverGMRES::AdditionalData(
+                  false,
+                  fluid_params.gmres_restart));
+              solver.solve(ns->get_system_matrix(),
+                           du,
+                           ns->get_system_rhs(),
+                           ilu);
+              linear += control.last_step();
+            }
+          ns->get_zero_constraints().distribute(du);
+          present += du;
+          ++newton;
+        }
+      ns->set_solution(present);
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::setup()
+    {
+      output.create_directory();
+      write_parameters(prm, output.file("parameters.prm"));
+      statistics
+        = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
+      fluid_record = std::make_unique<PVDRecord>(output.file("solution.pvd"));
+
+      ns->make_mesh();
+      ns->setup();
+      monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
+
+      component_dofs.clear();
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          std::vector<bool> mask(dim + 1, false);
+          mask[d] = true;
+          component_dofs.push_back(
+            DoFTools::extract_dofs(ns->get_dof_handler(), ComponentMask(mask)));
+        }
+
+      for (auto &s : solids)
+        {
+          // initial displacement (a pre-deformed solid); its velocity is
+          // the fluid's
+          s->solid->initialize_dynamics();
+          s->volume_0 = s->solid->reference_volume();
+          if (!(min_jacobian(*s) > 0))
+            throw InputError(s->name
+                             + "/Solid/Initial displacement inverts "
+                               "an element");
+        }
+      try
+        {
+          locate_solids();
+        }
+      catch (const InputError &e)
+        {
+          throw InputError(std::string("FSI: a solid lies (partly) outside "
+                                       "the fluid domain at t = 0: ")
+                           + e.what());
+        }
+      std::vector<std::vector<Tensor<1, dim>>> v;
+      interpolate_velocities(v);
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        {
+          auto &s = *solids[i];
+          s.v     = v[i];
+          s.v_old = v[i]; // no initial acceleration
+          s.solid->set_nodal_velocities(s.v);
+          s.force.assign(s.v.size(), Tensor<1, dim>());
+          s.spread.reinit(ns->locally_owned_dofs(), comm);
+          s.power_solid = s.power_fluid = 0;
+        }
+      time_derivative.reinit(ns->locally_owned_dofs(),
+                             ns->locally_relevant_dofs(),
+                             comm);
+      is_set_up = true;
+
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::cout << "fsi " << dim << "d: fluid "
+                    << ns->get_triangulation().n_global_active_cells()
+                    << " cells, " << ns->get_dof_handler().n_dofs()
+                    << " DoFs; ";
+          for (const auto &s : solids)
+            std::cout << "solid '" << s->name << "' " << s->solid->n_nodes()
+                      << " nodes; ";
+          std::cout << Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
+                    << (scheme == CouplingScheme::explicit_step ? "explicit"
+                                                                : "subiterated")
+                    << " coupling" << std::endl;
+        }
+      record_statistics(0, 0, 0, 0.);
+      if (output.write_fields && output.interval > 0)
+        write_output();
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::do_time_step()
+    {
+      Timer        step_timer(comm, true);
+      const double dt     = fluid_params.time.dt;
+      unsigned int newton = 0, linear = 0, coupling_iterations = 1;
+
+      std::vector<Vector<double>> u_good;
+      for (const auto &s : solids)
+        u_good.push_back(s->solid->displacement());
+      const auto restore_solids = [&]() {
+        for (unsigned int i = 0; i < solids.size(); ++i)
+          {
+            solids[i]->solid->set_displacement(u_good[i]);
+            solids[i]->solid->set_nodal_velocities(solids[i]->v);
+          }
+      };
+
+      TrilinosWrappers::MPI::Vector            force;
+      std::vector<std::vector<Tensor<1, dim>>> v_new;
+      // Positions after the step, checked (inverted element, outside the
+      // fluid domain) before the step is accepted.
+      const auto move_and_locate
+        = [&](const std::vector<std::vector<Tensor<1, dim>>> &v) {
+            for (unsigned int i = 0; i < solids.size(); ++i)
+              {
+                set_positions(*solids[i], u_good[i], v[i], dt);
+                const double jmin = min_jacobian(*solids[i]);
+                if (!(jmin > 0))
+                  {
+                    restore_solids();
+                    fail("an element of solid '" + solids[i]->name
+                         + "' inverts (min J = " + std::to_string(jmin) + ")");
+                  }
+              }
+            try
+              {
+                locate_solids();
+              }
+            catch (const InputError &e)
+              {
+                restore_solids();
+                locate_solids();
+                fail(std::string("a solid left the fluid domain: ") + e.what());
+              }
+          };
+
+      if (scheme == CouplingScheme::explicit_step)
+        {
+          // Eq. 13a at x^n with a^n = (v^n - v^{n-1}) / dt, grad v^n
+          for (auto &s : solids)
+            {
+              std::vector<Tensor<1, dim>> acc(s->v.size());
+              for (unsigned int n = 0; n < acc.size(); ++n)
+                acc[n] = (s->v[n] - s->v_old[n]) / dt;
+              try
+                {
+                  s->force = compute_fsi_force(*s, acc);
+                }
+              catch (const SolverFailure &e)
+                {
+                  fail(e.what());
+                }
+            }
+          spread_forces(force); // Eq. 13b
+          ns->set_external_force(force);
+          try
+            {
+              const fluid::SolveInfo info = ns->advance(); // Eq. 13c-d
+              newton                      = info.newton_iterations;
+              linear                      = info.linear_iterations;
+            }
+          catch (const SolverFailure &e)
+            {
+              fail(e.what());
+            }
+          interpolate_velocities(v_new); // Eq. 13e, at x^n
+          for (unsigned int i = 0; i < solids.size(); ++i)
+            try
+              {
+                check_velocities(*solids[i], v_new[i]);
+              }
+            catch (const SolverFailure &e)
+              {
+                fail(e.what());
+              }
+        }
+      else
+        {
+          // Fixed point on the solid velocity v^{n+1}: positions
+          // x^n + dt v, force at those positions with a = (v - v^n) / dt,
+          // fluid step, interpolation; Aitken relaxation.
+          std::vector<std::vector<Tensor<1, dim>>> v_k(solids.size());
+          for (unsigned int i = 0; i < solids.size(); ++i)
+            v_k[i] = solids[i]->v;
+          std::vector<double> r_old;
+          double              omega     = initial_relaxation;
+          bool                converged = false;
+          for (unsigned int k = 0; k < max_subiterations; ++k)
+            {
+              coupling_iterations = k + 1;
+              move_and_locate(v_k);
+              for (unsigned int i = 0; i < solids.size(); ++i)
+                {
+                  auto                       &s = *solids[i];
+                  std::vector<Tensor<1, dim>> acc(s.v.size());
+                  for (unsigned int n = 0; n < acc.size(); ++n)
+                    acc[n] = (v_k[i][n] - s.v[n]) / dt;
+                  try
+                    {
+                      s.force = compute_fsi_force(s, acc);
+                    }
+                  catch (const SolverFailure &e)
+                    {
+                      restore_solids();
+                      fail(e.what());
+                    }
+                }
+              spread_forces(force);
+              try
+                {
+                  if (k == 0)
+                    {
+                      ns->set_external_force(force);
+                      const fluid::SolveInfo info = ns->advance();
+                      newton += info.newton_iterations;
+                      linear += info.linear_iterations;
+                      first_solution.reinit(ns->locally_owned_dofs(), comm);
+                      first_solution = ns->get_solution();
+                    }
+                  else
+                    resolve_fluid(force, newton, linear);
+                }
+              catch (const SolverFailure &e)
+                {
+                  restore_solids();
+                  fail(e.what());
+                }
+              interpolate_velocities(v_new);
+              std::vector<double> r;
+              double              r_max = 0, v_max = 0;
+              for (unsigned int i = 0; i < solids.size(); ++i)
+                {
+                  try
+                    {
+                      check_velocities(*solids[i], v_new[i]);
+                    }
+                  catch (const SolverFailure &e)
+                    {
+                      restore_solids();
+                      fail(e.what());
+                    }
+                  for (unsigned int n = 0; n < v_new[i].size(); ++n)
+                    {
+                      const Tensor<1, dim> d = v_new[i][n] - v_k[i][n];
+                      r_max                  = std::max(r_max, d.norm());
+                      v_max = std::max(v_max, v_new[i][n].norm());
+                      for (unsigned int c = 0; c < dim; ++c)
+                        r.push_back(d[c]);
+                    }
+                }
+              if (r_max <= subiteration_tolerance * v_max
+                             + subiteration_abs_tolerance)
+                {
+                  converged = true;
+                  break;
+                }
+              if (k > 0)
+                {
+                  double num = 0, den = 0;
+                  for (unsigned int j = 0; j < r.size(); ++j)
+                    {
+                      num += r_old[j] * (r[j] - r_old[j]);
+                      den += (r[j] - r_old[j]) * (r[j] - r_old[j]);
+                    }
+                  if (den > 0)
+                    omega = -omega * num / den;
+                }
+              unsigned int j = 0;
+              for (unsigned int i = 0; i < solids.size(); ++i)
+                for (unsigned int n = 0; n < v_k[i].size(); ++n)
+                  for (unsigned int c = 0; c < dim; ++c)
+                    v_k[i][n][c] += omega * r[j++];
+              r_old = r;
+            }
+          if (!converged)
+            {
+              restore_solids();
+              fail("the coupling sub-iterations did not converge in "
+                   + std::to_string(max_subiterations) + " iterations");
+            }
+        }
+
+      // the power the solid puts into the fluid, both ways (Eq. 13b is the
+      // transpose of 13e: they agree where no force lands on a wall)
+      TrilinosWrappers::MPI::Vector u_owned(ns->locally_owned_dofs(), comm);
+      u_owned = ns->get_solution();
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        {
+          auto &s       = *solids[i];
+          s.power_fluid = s.spread * u_owned;
+          s.power_solid = 0;
+          for (unsigned int n = 0; n < s.force.size(); ++n)
+            s.power_solid += s.force[n] * v_new[i][n];
+        }
+
+      // x^{n+1} = x^n + dt v^{n+1}
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        {
+          solids[i]->v_old = solids[i]->v;
+          solids[i]->v     = v_new[i];
+        }
+      move_and_locate(v_new);
+
+      // the fluid time derivative for the monitors' variational force
+      time_derivative = ns->get_time_derivative();
+      if (scheme == CouplingScheme::subiterated && coupling_iterations > 1)
+        {
+          // advance() computed du/dt of its own (first) solve; the BDF
+          // derivative of the converged one differs by a0/dt times the change
+          TrilinosWrappers::MPI::Vector dudt(ns->locally_owned_dofs(), comm),
+            tmp(ns->locally_owned_dofs(), comm);
+          dudt = ns->get_time_derivative();
+          tmp  = ns->get_solution();
+          tmp -= first_solution;
+          dudt.add(fluid_params.time.bdf_coefficients(ns->step_number())[0]
+                     / dt,
+                   tmp);
+          time_derivative = dudt;
+        }
+
+      record_statistics(newton,
+                        linear,
+                        coupling_iterations,
+                        step_timer.wall_time());
+      const unsigned int step    = ns->step_number();
+      const unsigned int n_steps = fluid_params.time.n_steps();
+      if (output.write_fields
+          && ((output.interval > 0 && step % output.interval == 0)
+              || (output.interval == 0 && step == n_steps)))
+        write_output();
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::record_statistics(const unsigned int newton,
+                                       const unsigned int linear,
+                                       const unsigned int coupling,
+                                       const double       wall)
+    {
+      Statistics &st = *statistics;
+      st.add_value("time", ns->time());
+      st.add_value("step", ns->step_number());
+      st.add_value("newton_iterations", newton);
+      st.add_value("linear_iterations", linear);
+      st.add_value("coupling_iterations", coupling);
+      st.add_value("wall_time", wall);
+      monitors->evaluate(ns->get_mapping(),
+                         ns->get_dof_handler(),
+                         ns->get_solution(),
+                         ns->step_number() > 0 ? &time_derivative : nullptr,
+                         ns->density(),
+                         ns->viscosity(),
+                         st);
+      const char *xyz      = "xyz";
+      const auto  momentum = total_momentum();
+      for (unsigned int d = 0; d < dim; ++d)
+        st.add_value(std::string("momentum_") + xyz[d], momentum[d]);
+
+      for (const auto &sp : solids)
+        {
+          const SolidData &s  = *sp;
+          const auto      &dh = s.solid->get_dof_handler();
+          Vector<double>   v(dh.n_dofs());
+          for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
+            for (unsigned int d = 0; d < dim; ++d)
+              v[s.node_dofs[n][d]] = s.v[n][d];
+          const Quadrature<dim>      &quad = s.solid->quadrature();
+          FEValues<dim>               fv(dh.get_fe(),
+                           quad,
+                           update_values | update_gradients
+                             | update_quadrature_points | update_JxW_values);
+          std::vector<Tensor<1, dim>> uq(quad.size()), vq(quad.size());
+          std::vector<Tensor<2, dim>> G(quad.size());
+          double                      V = 0, V0 = 0, kinetic = 0;
+          Tensor<1, dim>              centre, mean_v;
+          for (const auto &cell : dh.active_cell_iterators())
+            {
+              fv.reinit(cell);
+              fv[FEValuesExtractors::Vector(0)]
+                .get_function_values(s.solid->displacement(), uq);
+              fv[FEValuesExtractors::Vector(0)]
+                .get_function_gradients(s.solid->displacement(), G);
+              fv[FEValuesExtractors::Vector(0)].get_function_values(v, vq);
+              for (unsigned int q = 0; q < quad.size(); ++q)
+                {
+                  Tensor<2, dim> F = G[q];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    F[d][d] += 1.;
+                  const double JxW = fv.JxW(q);
+                  V0 += JxW;
+                  V += determinant(F) * JxW;
+                  centre += (fv.quadrature_point(q) + uq[q]) * JxW;
+                  mean_v += vq[q] * JxW;
+                  kinetic += 0.5 * s.rho * (vq[q] * vq[q]) * JxW;
+                }
+            }
+          // centre of mass and mean velocity: the reference measure is the
+          // mass measure of a solid of uniform density
+          centre /= V0;
+          mean_v /= V0;
+          const std::string &N = s.name;
+          for (unsigned int d = 0; d < dim; ++d)
+            st.add_value(N + "_" + xyz[d], centre[d]);
+          for (unsigned int d = 0; d < dim; ++d)
+            st.add_value(N + "_v" + xyz[d], mean_v[d]);
+          st.add_value(N + "_volume", V);
+          st.add_value(N + "_volume_change", (V - s.volume_0) / s.volume_0);
+
+          Tensor<1, dim> F_fluid, f_solid;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              double sum = 0;
+              for (const auto i : component_dofs[d])
+                sum += s.spread[i];
+              F_fluid[d] = Utilities::MPI::sum(sum, comm);
+            }
+          for (const auto &f : s.force)
+            f_solid += f;
+          for (unsigned int d = 0; d < dim; ++d)
+            st.add_value(N + "_force_" + xyz[d], F_fluid[d]);
+          st.add_value(N + "_force_balance", (F_fluid - f_solid).norm());
+          st.add_value(N + "_power", s.power_solid);
+          st.add_value(N + "_power_mismatch",
+                       std::abs(s.power_fluid - s.power_solid));
+          st.add_value(N + "_kinetic_energy", kinetic);
+          st.add_value(N + "_strain_energy", s.solid->strain_energy());
+          for (const auto &m : s.monitor_points)
+            {
+              const Tensor<1, dim> u = s.solid->point_displacement(m.second);
+              for (unsigned int d = 0; d < dim; ++d)
+                st.add_value(m.first + "_u" + xyz[d], u[d]);
+            }
+        }
+      st.end_row();
+
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::cout << "step " << std::setw(5) << ns->step_number()
+                    << "  t = " << std::setw(9) << std::setprecision(5)
+                    << ns->time() << "  Newton " << std::setw(2) << newton
+                    << "  GMRES " << std::setw(4) << linear;
+          if (scheme == CouplingScheme::subiterated)
+            std::cout << "  coupling " << std::setw(2) << coupling;
+          for (const auto &s : solids)
+            std::cout << "  " << s->name << " (" << std::setprecision(5)
+                      << st.last_value(s->name + "_x") << ", "
+                      << st.last_value(s->name + "_y") << ") dV/V "
+                      << std::setprecision(2) << std::scientific
+                      << st.last_value(s->name + "_volume_change")
+                      << std::defaultfloat;
+          std::cout << "  wall " << std::setprecision(3) << wall << " s"
+                    << std::endl;
+        }
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::write_output()
+    {
+      const unsigned int step = ns->step_number();
+      if (n_output_files > 0 && step == last_output_step)
+        return;
+      ns->write_output(output.directory, step, *fluid_record);
+      for (auto &s : solids)
+        s->solid->write_output(step, ns->time());
+      ++n_output_files;
+      last_output_step = step;
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::run()
+    {
+      Timer total(comm, true);
+      setup();
+      const unsigned int n_steps = fluid_params.time.n_steps();
+      while (ns->step_number() < n_steps)
+        do_time_step();
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        std::cout << "total wall time " << total.wall_time() << " s"
+                  << std::endl;
+    }
+
+    template class FSIProblem<2>;
+    template class FSIProblem<3>;
+
+    IFEM_REGISTER_PROBLEM_WITH_TEXT(
+      "fsi",
+      "immersed finite element method: fluid + immersed solids (explicit "
+      "or sub-iterated coupling)",
+      FSIProblem)
+  } // namespace fsi
+} // namespace ifem

@@ -1,0 +1,190 @@
+// Momentum of the IFEM continuum in a doubly periodic box (no walls to push
+// on). Summing the fluid momentum equation over all velocity DoFs tests it
+// with the constant function: stabilization, viscous and pressure terms
+// vanish, and the spread forces sum to the solid nodal forces (the RKPM
+// weights are a partition of unity), whose elastic and viscous parts sum to
+// zero (sum_a N_a = 1). What is left is
+//   rho_f int v^{n+1} - rho_f int v^n = -(rho_s - rho_f) int (v_s^n -
+//   v_s^{n-1})
+//                                       + dt (rho_s - rho_f) V0 g
+// (the explicit step uses a^n = (v_s^n - v_s^{n-1}) / dt), i.e.
+//   P^{n+1} := rho_f int v^{n+1} + (rho_s - rho_f) int v_s^n = (rho_s - rho_f)
+//   V0 g t^{n+1}
+// minus dt sum_n rho int (grad u^{n}) u^{n} dx, the convective term (which
+// the Galerkin form does not conserve exactly), computed here with the
+// solver's own quadrature: the balance then holds to the solver tolerance.
+// (a) no external force, a pre-deformed disc (rho_s = 2 rho_f) relaxes:
+//     P stays zero while the fluid and the solid carry momentum.
+// (b) gravity on the disc: P grows as (rho_s - rho_f) V0 g t.
+#include <ifem/base/statistics.h>
+#include <ifem/fluid/navier_stokes.h>
+#include <ifem/fsi/fsi_problem.h>
+#include <ifem/solid/solid.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+
+#include <deal.II/fe/fe_values.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "../tests.h"
+#include "common.h"
+
+using namespace dealii;
+
+namespace
+{
+  const std::string text = R"(
+set Problem type = fsi
+set Dimension = 2
+subsection Physical properties
+  set Density = 1
+  set Viscosity = 0.05
+end
+subsection Time stepping
+  set Scheme = bdf1
+  set Time step = 0.01
+  set End time = 0.3
+end
+subsection Mesh
+  set Grid generator = hyper_cube
+  set Grid arguments = 0 : 1 : true
+  set Global refinements = 4
+end
+subsection Boundary conditions
+  subsection Boundary condition 0
+    set Boundary ids = 0
+    set Type = periodic
+    set Periodic boundary id = 1
+    set Periodic direction = 0
+  end
+  subsection Boundary condition 1
+    set Boundary ids = 2
+    set Type = periodic
+    set Periodic boundary id = 3
+    set Periodic direction = 1
+  end
+end
+subsection Pressure reference
+  set Point = 0.25, 0.25
+end
+subsection Nonlinear solver
+  set Tolerance = 1e-12
+end
+subsection Linear solver
+  set Method = direct
+end
+subsection Output
+  set Output directory = output-momentum
+  set Write fields = false
+end
+subsection FSI
+  set Solids = disc
+end
+subsection disc
+  subsection Mesh
+    set Grid generator = hyper_ball
+    set Grid arguments = 0.45, 0.55 : 0.15 : false
+    set Global refinements = 3
+  end
+  subsection Solid
+    set Material = neo-Hookean
+    set Shear modulus = 0.5
+    set Poisson ratio = 0.3
+    set Density = 2
+    set Initial displacement = 0.3*(y-0.55)^2; 0.2*(x-0.45)*(y-0.55)
+  end
+end
+)";
+
+  // rho int (grad u) u dx with the fluid solver's quadrature (QGauss(2))
+  Tensor<1, 2>
+  convective_term(ifem::fsi::FSIProblem<2> &problem)
+  {
+    auto                     &ns = problem.get_fluid();
+    const QGauss<2>           quad(2);
+    FEValues<2>               fv(ns.get_mapping(),
+                   ns.get_fe(),
+                   quad,
+                   update_values | update_gradients | update_JxW_values);
+    std::vector<Tensor<1, 2>> u(quad.size());
+    std::vector<Tensor<2, 2>> G(quad.size());
+    Tensor<1, 2>              c;
+    for (const auto &cell : ns.get_dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          fv[FEValuesExtractors::Vector(0)]
+            .get_function_values(ns.get_solution(), u);
+          fv[FEValuesExtractors::Vector(0)]
+            .get_function_gradients(ns.get_solution(), G);
+          for (unsigned int q = 0; q < quad.size(); ++q)
+            c += G[q] * u[q] * fv.JxW(q);
+        }
+    return Utilities::MPI::sum(c, MPI_COMM_WORLD) * ns.density();
+  }
+
+  // Runs 30 steps and returns max_n |P^n - expected^n| / max_n |rho_f int v^n|.
+  double
+  run(const std::vector<std::pair<std::string, std::string>> &overrides,
+      const Tensor<1, 2>                                     &g,
+      const std::string                                      &label)
+  {
+    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    ParameterHandler prm;
+    auto problem = ifem_tests::make_fsi_problem<2>(prm, text, overrides);
+    problem->setup();
+    const double drho      = 2. - 1.;
+    const double V0        = problem->get_solid(0).reference_volume();
+    double       max_error = 0, max_fluid = 0, max_solid = 0, max_conv = 0;
+    Tensor<1, 2> convected;
+    for (unsigned int k = 0; k < 30; ++k)
+      {
+        const Tensor<1, 2> solid_n = problem->solid_excess_momentum(0);
+        problem->do_time_step();
+        const Tensor<1, 2> fluid = problem->fluid_momentum();
+        convected += 0.01 * convective_term(*problem);
+        const Tensor<1, 2> expected
+          = drho * V0 * problem->time() * g - convected;
+        max_conv  = std::max(max_conv, convected.norm());
+        max_error = std::max(max_error, (fluid + solid_n - expected).norm());
+        max_fluid = std::max(max_fluid, fluid.norm());
+        max_solid
+          = std::max(max_solid, problem->solid_excess_momentum(0).norm());
+      }
+    if (root)
+      std::cout << label << ": max |P - P_exact| = " << max_error
+                << ", max |fluid momentum| = " << max_fluid
+                << ", max |solid excess momentum| = " << max_solid
+                << ", max |convected momentum| = " << max_conv << std::endl;
+    // the test must be able to fail: the fluid does carry momentum
+    ifem_tests::check(label + ": the fluid carries momentum", max_fluid > 1e-4);
+    ifem_tests::check_close(label + ": force balance (no walls)",
+                            problem->get_statistics().last_value(
+                              "disc_force_balance"),
+                            0,
+                            1e-12 * (1 + max_fluid));
+    return max_error / max_fluid;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const double relax = run({}, Tensor<1, 2>(), "relaxation");
+  ifem_tests::check_close("relaxation: relative momentum error",
+                          relax,
+                          0,
+                          1e-9);
+  Tensor<1, 2> g;
+  g[1]                = -1.;
+  const double settle = run({{"FSI/Gravity", "0, -1"},
+                             {"disc/Solid/Initial displacement", "0; 0"}},
+                            g,
+                            "gravity");
+  ifem_tests::check_close("gravity: relative momentum error", settle, 0, 1e-9);
+  return ifem_tests::exit_code();
+}
