@@ -108,6 +108,9 @@ namespace ifem
      * on the space of vectors that satisfy the homogeneous constraints:
      * <spread(f), v> = <f, interpolate(v)>.
      *
+     * The DoFHandler and the constraints are kept by pointer: they must
+     * outlive the use of this object (the fluid solver owns both).
+     *
      * Errors: a point that no fluid cell holds, or whose moment matrix is
      * singular (too few fluid nodes in its support; raise
      * `Coupling/Dilation factor`), makes reinit() throw an InputError that
