@@ -283,6 +283,7 @@ namespace ifem
         , fe(FE_Q<dim>(read_degree(prm)), dim)
         , quadrature_formula(read_degree(prm) + 1)
         , face_quadrature_formula(read_degree(prm) + 1)
+        , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
     {
       wall_start = MPI_Wtime();
       prm.enter_subsection("Mesh");
@@ -402,19 +403,25 @@ namespace ifem
       // Monitor points must lie in the reference mesh.
       for (const auto &m : monitors)
         {
+          // deal.II throws, or returns an invalid iterator, for a point
+          // outside the mesh
+          bool found = false;
           try
             {
-              GridTools::find_active_cell_around_point(
+              const auto cp = GridTools::find_active_cell_around_point(
                 StaticMappingQ1<dim>::mapping,
                 dof_handler,
                 m.second);
+              found
+                = cp.first.state() == IteratorState::valid
+                  && GeometryInfo<dim>::is_inside_unit_cell(cp.second, 1e-8);
             }
           catch (...)
-            {
-              throw InputError("Solid/Monitor points: '" + m.first + "' at "
-                               + point_to_string(m.second)
-                               + " is outside the solid mesh");
-            }
+            {}
+          if (!found)
+            throw InputError("Solid/Monitor points: '" + m.first + "' at "
+                             + point_to_string(m.second)
+                             + " is outside the solid mesh");
         }
     }
 
@@ -516,6 +523,7 @@ namespace ifem
                          const Vector<double> *acceleration,
                          const bool            stiffness)
     {
+      TimerOutput::Scope scope(timer, "assembly");
       if (matrix)
         system_matrix = 0;
       system_rhs = 0;
@@ -715,6 +723,7 @@ namespace ifem
     unsigned int
     Solid<dim>::solve_linear(Vector<double> &du)
     {
+      TimerOutput::Scope            scope(timer, "linear solver");
       TrilinosWrappers::MPI::Vector x(locally_owned_dofs, comm);
       unsigned int                  its = 0;
       if (linear_solver == "direct")
@@ -1073,6 +1082,7 @@ namespace ifem
         }
       pcout << "solid: done in " << MPI_Wtime() - wall_start << " s\n"
             << os.str() << std::flush;
+      timer.print_summary();
     }
 
     template <int dim>
@@ -1400,6 +1410,7 @@ namespace ifem
           pvd
             = std::make_unique<PVDRecord>(output_parameters.file("solid.pvd"));
         }
+      TimerOutput::Scope scope(timer, "output");
       // cell averages of the Cauchy stress and of J
       const unsigned int          n_cells = triangulation.n_active_cells();
       const unsigned int          n_sigma = dim * (dim + 1) / 2;

@@ -61,3 +61,12 @@ ifem_add_test(NAME solid_beam_generalized_alpha SOURCE run_prm.cc COMPONENTS sol
        --set "Solid/Time integration/Scheme=generalized-alpha"
        --set "Solid/Time integration/Spectral radius=1"
        --check-energy 1e-3 --check-period tip_uy=3.2757:0.033)
+# Bad input stops the run before any work with a message naming the entry.
+ifem_add_test(NAME solid_input_monitor_outside SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+       --set "Solid/Monitor points=B : 0.15, 0.2"
+       --expect-input-error "Solid/Monitor points: 'B' at (0.15, 0.2) is outside")
+ifem_add_test(NAME solid_input_bad_dirichlet SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+       --set "Solid/Dirichlet boundaries=0 : sin(x"
+       --expect-input-error "Solid/Dirichlet boundaries")

@@ -52,6 +52,9 @@ main(int argc, char **argv)
   // whose message contains every |-separated part of TEXT, and the last
   // good output (statistics.csv, solid.pvd) must exist.
   std::string expect_failure;
+  // --expect-input-error TEXT: the run must stop with InputError (exit 1)
+  // before any work, its message containing TEXT.
+  std::string expect_input_error;
   for (int i = 2; i + 1 < argc; i += 2)
     {
       const std::string opt = argv[i], arg = argv[i + 1];
@@ -62,6 +65,8 @@ main(int argc, char **argv)
         checks.push_back(arg);
       else if (opt == "--check-period")
         periods.push_back(arg);
+      else if (opt == "--expect-input-error")
+        expect_input_error = arg;
       else if (opt == "--expect-failure")
         expect_failure = arg;
       else if (opt == "--check-energy")
@@ -96,7 +101,14 @@ main(int argc, char **argv)
     {
       if (root)
         std::cerr << "ifem: input error: " << e.what() << std::endl;
-      return 1;
+      if (expect_input_error.empty())
+        return 1;
+      const std::string msg = e.what();
+      ifem_tests::check("the message names '" + expect_input_error + "'",
+                        msg.find(expect_input_error) != std::string::npos);
+      if (root)
+        std::cout << "input error as expected: " << msg << std::endl;
+      return ifem_tests::exit_code();
     }
   catch (const ifem::SolverFailure &e)
     {
@@ -115,7 +127,7 @@ main(int argc, char **argv)
         std::cout << "failed as expected: " << msg << std::endl;
       return ifem_tests::exit_code();
     }
-  if (!expect_failure.empty())
+  if (!expect_failure.empty() || !expect_input_error.empty())
     {
       std::cerr << "the run was expected to fail" << std::endl;
       return 1;

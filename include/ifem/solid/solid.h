@@ -18,6 +18,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
 
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -333,6 +334,7 @@ namespace ifem
       std::vector<Point<dim>>                               node_points;
       std::vector<std::array<types::global_dof_index, dim>> node_dofs;
 
+      TimerOutput                 timer;
       std::unique_ptr<Statistics> statistics;
       std::unique_ptr<PVDRecord>  pvd;
       unsigned int                n_outputs = 0, last_output_step = 0;
