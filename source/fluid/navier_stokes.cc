@@ -56,7 +56,7 @@ namespace ifem
         // it only needs the vertex level difference.
         , triangulation(comm,
                         Triangulation<dim>::limit_level_difference_at_vertices)
-        , mapping(1)
+        , mapping(parameters.mapping_degree)
         , fe(FE_Q<dim>(1), dim, FE_Q<dim>(1), 1)
         , dof_handler(triangulation)
     {

@@ -46,6 +46,11 @@ namespace ifem
 
       prm.enter_subsection("Mesh");
       MeshParameters::declare_parameters(prm);
+      prm.declare_entry("Mapping degree",
+                        "1",
+                        Patterns::Integer(1, 4),
+                        "Polynomial degree of the mapping of the cells (2 "
+                        "follows curved boundaries more closely).");
       prm.leave_subsection();
 
       prm.enter_subsection("Boundary conditions");
@@ -205,6 +210,7 @@ namespace ifem
 
       prm.enter_subsection("Mesh");
       mesh.parse_parameters(prm, base_directory);
+      mapping_degree = prm.get_integer("Mapping degree");
       prm.leave_subsection();
 
       boundary_conditions.clear();

@@ -39,3 +39,16 @@ ifem_add_prm_test(NAME fluid_bad_boundary_id PRM ${CMAKE_SOURCE_DIR}/prm/cavity_
   EXPECT_FAILURE "Boundary condition 1/Boundary ids: the mesh has no boundary id 7")
 ifem_add_prm_test(NAME fluid_bad_entry PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_entry.prm
   EXPECT_FAILURE "Viscosty")
+# DFG 2D-1 on a coarser mesh (level 3 without the cylinder box): FEATFLOW
+# within 1.5 % (cD), 25 % (cL), 1 % (dp), and a regression of the values
+# on 1 and 2 ranks. The shipped scene (0.5 %, 5 %, 0.5 %) is a benchmark.
+ifem_add_test(NAME fluid_dfg_2d1_coarse SOURCE dfg_check.cc COMPONENTS base fluid
+  ARGS 2d1 ${CMAKE_SOURCE_DIR}/prm/dfg_2d1.prm 0.015 0.25 0.01 "Mesh/Global refinements=3" "Mesh/Local refinement boxes="
+  NUMDIFF_REL 1e-7)
+ifem_add_test(NAME fluid_dfg_2d1_coarse SOURCE dfg_check.cc COMPONENTS base fluid MPI 2
+  ARGS 2d1 ${CMAKE_SOURCE_DIR}/prm/dfg_2d1.prm 0.015 0.25 0.01 "Mesh/Global refinements=3" "Mesh/Local refinement boxes="
+  NUMDIFF_REL 1e-7)
+ifem_add_test(NAME fluid_dfg_2d1 SOURCE dfg_check.cc COMPONENTS base fluid
+  ARGS 2d1 ${CMAKE_SOURCE_DIR}/prm/dfg_2d1.prm 0.005 0.05 0.005 LABELS benchmark TIMEOUT 3600)
+ifem_add_test(NAME fluid_dfg_2d2 SOURCE dfg_check.cc COMPONENTS base fluid
+  ARGS 2d2 ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm 6 LABELS benchmark TIMEOUT 7200)

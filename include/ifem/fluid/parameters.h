@@ -76,6 +76,9 @@ namespace ifem
 
       TimeStepping   time;
       MeshParameters mesh;
+      /** `Mesh/Mapping degree`: the polynomial degree of the geometry
+          (2 follows curved boundaries such as the DFG cylinder better). */
+      unsigned int mapping_degree = 1;
 
       std::vector<BoundaryCondition> boundary_conditions;
 
