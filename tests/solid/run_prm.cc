@@ -85,6 +85,9 @@ main(int argc, char **argv)
       ParameterHandler top;
       declare_top(top);
       top.parse_input_from_string(text, "", true);
+      for (const auto &[path, value] : overrides)
+        if (path == "Problem type" || path == "Dimension")
+          top.set(path, value);
       const auto &entry = ifem::ProblemRegistry::get(top.get("Problem type"));
       const unsigned int dim = top.get_integer("Dimension");
       ParameterHandler   prm;
