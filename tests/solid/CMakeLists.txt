@@ -27,6 +27,33 @@ ifem_add_test(NAME solid_cook_plane_strain SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cook_plane_strain.prm
        --set "Mesh/Grid arguments=8, 8 : 0, 0 : 1, 1 : true"
        --check tip_uy=13.560581:2e-6)
+ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)
+ifem_add_test(NAME solid_fsi_force SOURCE fsi_force.cc COMPONENTS solid)
+ifem_add_test(NAME solid_fsi_force MPI 2 SOURCE fsi_force.cc COMPONENTS solid)
+# Newmark (average acceleration), 10 periods of a released cantilever: the
+# energy within 1e-3 and the period within 1 % of Euler-Bernoulli's
+# T1 = 3.2757 s (Newmark's period error at T/40 is about 0.2 %).
+ifem_add_test(NAME solid_beam_dynamic SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/beam_dynamic.prm
+       --set "Output/Write fields=false"
+       --check-energy 1e-3 --check-period tip_uy=3.2757:0.033)
+# Failures: a Dirichlet value that pushes the top of a block below its
+# bottom inverts the elements; the message names the load step and the cell
+# and the last good state is on disk. A Newton iteration limit too small for
+# Cook's membrane: the message names the load step.
+ifem_add_test(NAME solid_inverted_element SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/inverted_block.prm
+       --expect-failure "load step 1|inverted element in cell|J = ")
+ifem_add_test(NAME solid_newton_failure SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cook_plane_strain.prm
+       --set "Mesh/Grid arguments=4, 4 : 0, 0 : 1, 1 : true"
+       --set "Solid/Time integration/Load steps=2"
+       --set "Solid/Time integration/Max step halvings=1"
+       --set "Solid/Solver/Max Newton iterations=2"
+       --expect-failure "load step 1|Newton did not converge|Load steps")
+ifem_add_test(NAME solid_csm1 MPI 2 SOURCE run_prm.cc COMPONENTS solid
+  ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+       --check A_ux=-7.187e-3:0.072e-3 --check A_uy=-66.10e-3:0.66e-3)
 # the iterative path: CG + ML AMG gives the direct solver's result
 ifem_add_test(NAME solid_cook_cg SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cook_plane_strain.prm
