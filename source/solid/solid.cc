@@ -283,7 +283,7 @@ namespace ifem
         , fe(FE_Q<dim>(read_degree(prm)), dim)
         , quadrature_formula(read_degree(prm) + 1)
         , face_quadrature_formula(read_degree(prm) + 1)
-        , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+        , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     {
       wall_start = MPI_Wtime();
       prm.enter_subsection("Mesh");
@@ -1290,6 +1290,8 @@ namespace ifem
       for (unsigned int n = 0; n < w.size(); ++n)
         for (unsigned int d = 0; d < dim; ++d)
           v[node_dofs[n][d]] = w[n][d];
+      // hanging nodes follow their masters, so the FE field stays conforming
+      hanging_node_constraints.distribute(v);
     }
 
     template <int dim>

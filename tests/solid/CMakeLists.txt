@@ -11,16 +11,17 @@ ifem_add_test(NAME solid_csm2 SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm2.prm
        --check A_ux=-0.469e-3:0.0047e-3 --check A_uy=-16.97e-3:0.17e-3)
 # Cook's membrane (prm/cook_membrane.prm, the code-gallery setup), 8 x 8 Q2:
-# the published 14.30 mm (reference-values.md); on 1 and 2 ranks.
+# the published 14.30 mm (reference-values.md), and 1 and 2 ranks agree
+# with the serial value to solver tolerance.
 ifem_add_test(NAME solid_cook_coarse SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
        --set "Mesh/Grid arguments=8, 8, 1 : 0, 0, -0.5 : 1, 1, 0.5 : true"
        --set "Output/Write fields=false"
-       --check tip_uy=14.30:0.01)
+       --check tip_uy=14.30:0.01 --check tip_uy=14.299878:2e-6)
 ifem_add_test(NAME solid_cook_coarse MPI 2 SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_SOURCE_DIR}/prm/cook_membrane.prm
        --set "Mesh/Grid arguments=8, 8, 1 : 0, 0, -0.5 : 1, 1, 0.5 : true"
-       --check tip_uy=14.30:0.01)
+       --check tip_uy=14.30:0.01 --check tip_uy=14.299878:2e-6)
 # Cook in exact plane strain, 2d 8 x 8 Q2: a regression of this code's
 # own result (13.59 mm converged, doc/solid.md).
 ifem_add_test(NAME solid_cook_plane_strain SOURCE run_prm.cc COMPONENTS solid
