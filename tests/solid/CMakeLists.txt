@@ -81,3 +81,11 @@ ifem_add_test(NAME solid_input_bad_dirichlet SOURCE run_prm.cc COMPONENTS solid
 ifem_add_test(NAME solid_cook_plane_strain_3d SOURCE run_prm.cc COMPONENTS solid
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/cook_plane_strain_3d.prm
        --check tip_uy=13.560581:2e-6)
+# The same failures through build/ifem (exit codes 2 and 1, the messages).
+ifem_add_prm_test(NAME solid_exe_inverted_element
+  PRM ${CMAKE_CURRENT_SOURCE_DIR}/inverted_block.prm
+  EXPECT_FAILURE "load step 1 .*inverted element in cell")
+ifem_add_prm_test(NAME solid_exe_input_error
+  PRM ${CMAKE_SOURCE_DIR}/prm/turek_hron_csm1.prm
+  ARGS --set "Solid/Monitor points=B : 0.15, 0.2"
+  EXPECT_FAILURE "input error: Solid/Monitor points: 'B'")
