@@ -168,7 +168,8 @@ namespace ifem
        *   @p fluid_velocity_gradient (none: P_f = 0),
        * - f_ext_a = int (rho_s - rho_f) g N_a dOmega0 + @p extra_forces_a
        *   (may be empty).
-       * The result is the same on every rank.
+       * The result is the same on every rank. Throws SolverFailure naming
+       * the cell if the current state has J <= 0 somewhere.
        */
       FSIForce<dim>
       fsi_force(const double                       fluid_density,
