@@ -1338,6 +1338,7 @@ namespace ifem
       std::vector<types::global_dof_index> dofs(n_dofs);
       std::vector<Tensor<2, dim>>          grad_u(n_q);
       std::vector<Tensor<1, dim>>          u_q(n_q), a_q(n_q);
+      std::string                          inverted;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -1351,11 +1352,16 @@ namespace ifem
                 const Tensor<2, dim> F = deformation_gradient(grad_u[q]);
                 const double         J = determinant(F);
                 if (!(J > 0))
-                  throw SolverFailure(
-                    "solid: inverted element (J = " + std::to_string(J)
-                    + ") in cell " + cell->id().to_string() + " at "
-                    + point_to_string(cell->center())
-                    + " at t = " + std::to_string(current_time));
+                  {
+                    // all ranks must leave together: report after the loop
+                    if (inverted.empty())
+                      inverted
+                        = "solid: inverted element (J = " + std::to_string(J)
+                          + ") in cell " + cell->id().to_string() + " at "
+                          + point_to_string(cell->center())
+                          + " at t = " + std::to_string(current_time);
+                    continue;
+                  }
                 Tensor<2, dim> P = F
                                    * Tensor<2, dim>(material->stress(
                                      symmetrize(transpose(F) * F)));
@@ -1378,6 +1384,9 @@ namespace ifem
                   }
               }
           }
+      for (const auto &msg : Utilities::MPI::all_gather(comm, inverted))
+        if (!msg.empty())
+          throw SolverFailure(msg);
       Utilities::MPI::sum(f_inert, comm, f_inert);
       Utilities::MPI::sum(f_int, comm, f_int);
       Utilities::MPI::sum(f_ext, comm, f_ext);

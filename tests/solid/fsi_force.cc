@@ -13,6 +13,8 @@
 // 5. set_nodal_velocities / advance_positions: x = X + dt v and the
 //    acceleration (v - 0) / dt; positions identical on 1 and 2 ranks
 //    (the test also runs under mpirun -np 2).
+#include <ifem/base/exceptions.h>
+
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
@@ -226,6 +228,26 @@ test()
                       without.internal[origin].norm() > 0.1);
     std::cout << tag << "P_f of a uniform velocity gradient matches by hand"
               << std::endl;
+
+    // an inverted state (x -> -x): SolverFailure naming the cell, on all
+    // ranks (no rank may hang in the reduction)
+    for (unsigned int a = 0; a < n; ++a)
+      w[a][0] = -3. * X[a][0]; // u_x = X_x - 3 X_x: F_xx = -1
+    solid->set_nodal_velocities(w);
+    solid->advance_positions(1.);
+    bool thrown = false;
+    try
+      {
+        solid->fsi_force(rho_f, mu_f, Tensor<1, dim>(), zero, {});
+      }
+    catch (const ifem::SolverFailure &e)
+      {
+        thrown
+          = std::string(e.what()).find("inverted element") != std::string::npos
+            && std::string(e.what()).find("in cell") != std::string::npos;
+      }
+    ifem_tests::check(tag + "inverted state: SolverFailure naming the cell",
+                      thrown);
   }
 }
 
