@@ -181,8 +181,13 @@ namespace ifem
   void
   declare_top_level_parameters(ParameterHandler &prm)
   {
+    // The default is the first registered driver, so that a program linking
+    // only some components (a test runner, a user's program) still works.
+    const std::string default_problem =
+      ProblemRegistry::entries().empty() ? std::string("fluid") :
+                                           ProblemRegistry::entries()[0].name;
     prm.declare_entry("Problem type",
-                      "fluid",
+                      default_problem,
                       Patterns::Selection(ProblemRegistry::names()),
                       "Which driver runs the scene: " +
                         ProblemRegistry::names() + ".");
