@@ -218,6 +218,10 @@ namespace ifem
     FSIProblem<dim>::FSIProblem(ParameterHandler &prm)
         : prm(prm)
         , comm(MPI_COMM_WORLD)
+        , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+        // rank 0's times: the MPI-aware TimerOutput would print a warning
+        // when a failure ends the run by an exception
+        , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     {
       wall_start = MPI_Wtime();
       fluid_params.parse_parameters(prm, dim);
@@ -572,6 +576,7 @@ namespace ifem
     void
     FSIProblem<dim>::locate_solids()
     {
+      TimerOutput::Scope scope(timer, "coupling: locate solid nodes");
       for (auto &s : solids)
         {
           const auto x = s->solid->current_positions();
@@ -588,6 +593,7 @@ namespace ifem
                                        const std::vector<Tensor<1, dim>> &acc)
     {
       const unsigned int n_q = s.solid->quadrature().size();
+      TimerOutput::Scope scope(timer, "coupling: gradient at solid points");
       s.qpoints->reinit(ns->get_dof_handler(),
                         ns->get_zero_constraints(),
                         quadrature_positions(s),
@@ -613,6 +619,7 @@ namespace ifem
           for (const auto &term : s.terms)
             term->add_nodal_forces(state, extra);
         }
+      TimerOutput::Scope         solid_scope(timer, "solid: FSI force (13a)");
       const solid::FSIForce<dim> f = s.solid->fsi_force(ns->density(),
                                                         ns->viscosity(),
                                                         gravity,
@@ -626,6 +633,7 @@ namespace ifem
     void
     FSIProblem<dim>::spread_forces(TrilinosWrappers::MPI::Vector &total)
     {
+      TimerOutput::Scope scope(timer, "coupling: spread (13b)");
       total.reinit(ns->locally_owned_dofs(), comm);
       for (auto &s : solids)
         {
@@ -640,6 +648,7 @@ namespace ifem
     FSIProblem<dim>::interpolate_velocities(
       std::vector<std::vector<Tensor<1, dim>>> &v)
     {
+      TimerOutput::Scope scope(timer, "coupling: interpolate (13e)");
       v.resize(solids.size());
       for (unsigned int i = 0; i < solids.size(); ++i)
         {
@@ -696,7 +705,7 @@ namespace ifem
     FSIProblem<dim>::fail(const std::string &what)
     {
       std::ostringstream os;
-      os << "fsi: step " << ns->step_number() + 1 << " (from t = " << ns->time()
+      os << "fsi: step " << step_in_progress << " (from t = " << time_n
          << ", dt = " << fluid_params.time.dt << ", Coupling scheme = "
          << (scheme == CouplingScheme::explicit_step ? "explicit"
                                                      : "subiterated")
@@ -708,7 +717,8 @@ namespace ifem
       else
         os << "Try a smaller Time stepping/Time step, a smaller FSI/Initial "
               "relaxation or more FSI/Max sub-iterations.";
-      os << " The last good state (t = " << ns->time() << ") is in the output.";
+      os << " The output holds the solids' last good configuration (t = "
+         << time_n << ") and the fluid of the last solve.";
       try
         {
           if (output.write_fields && is_set_up)
@@ -875,6 +885,8 @@ namespace ifem
       Timer        step_timer(comm, true);
       const double dt     = fluid_params.time.dt;
       unsigned int newton = 0, linear = 0, coupling_iterations = 1;
+      step_in_progress = ns->step_number() + 1;
+      time_n           = ns->time();
 
       std::vector<Vector<double>> u_good;
       for (const auto &s : solids)
@@ -937,6 +949,7 @@ namespace ifem
           ns->set_external_force(force);
           try
             {
+              TimerOutput::Scope     scope(timer, "fluid: solve (13c-d)");
               const fluid::SolveInfo info = ns->advance(); // Eq. 13c-d
               newton                      = info.newton_iterations;
               linear                      = info.linear_iterations;
@@ -990,6 +1003,7 @@ namespace ifem
               spread_forces(force);
               try
                 {
+                  TimerOutput::Scope scope(timer, "fluid: solve (13c-d)");
                   if (k == 0)
                     {
                       ns->set_external_force(force);
@@ -1119,7 +1133,8 @@ namespace ifem
                                        const unsigned int coupling,
                                        const double       wall)
     {
-      Statistics &st = *statistics;
+      TimerOutput::Scope scope(timer, "statistics and monitors");
+      Statistics        &st = *statistics;
       st.add_value("time", ns->time());
       st.add_value("step", ns->step_number());
       st.add_value("newton_iterations", newton);
@@ -1242,6 +1257,7 @@ namespace ifem
       const unsigned int step = ns->step_number();
       if (n_output_files > 0 && step == last_output_step)
         return;
+      TimerOutput::Scope scope(timer, "output");
       ns->write_output(output.directory, step, *fluid_record);
       for (auto &s : solids)
         s->solid->write_output(step, ns->time());
@@ -1261,6 +1277,7 @@ namespace ifem
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         std::cout << "total wall time " << total.wall_time() << " s"
                   << std::endl;
+      timer.print_summary();
     }
 
     template class FSIProblem<2>;

@@ -14,3 +14,32 @@ foreach(_np 1 2)
     MPI ${_np} ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
     NUMDIFF_REL 1e-6 NUMDIFF_ABS 1e-9)
 endforeach()
+# Bad input stops before any work, naming the entry.
+ifem_add_prm_test(NAME fsi_bad_solid_name PRM bad_solid_name.prm
+  EXPECT_FAILURE "FSI/Solids: 'Mesh' is the name of a top-level subsection")
+ifem_add_prm_test(NAME fsi_bad_solid_outside
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "disc/Mesh/Grid arguments=0.9, 0.5 : 0.2 : false"
+    --set "disc/Solid/Monitor points="
+  EXPECT_FAILURE "a solid lies .partly. outside the fluid domain at t = 0")
+ifem_add_prm_test(NAME fsi_bad_coupling_scheme
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "FSI/Coupling scheme=implicit"
+  EXPECT_FAILURE "Coupling scheme")
+# Stability edges (doc/fsi.md, stability map; 16x16 fluid, T = 0.5):
+# the explicit step at the edge of its range stays bounded (rho_s = rho_f,
+# shear modulus 10, dt 0.01: no solid node faster than 2 = twice the lid) ...
+set(_coarse --set "Mesh/Global refinements=4" --set "disc/Mesh/Global refinements=2"
+  --set "Time stepping/End time=0.5" --set "Output/Write fields=false"
+  --set "FSI/Maximum velocity=2")
+ifem_add_prm_test(NAME fsi_explicit_edge
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS ${_coarse} --set "disc/Solid/Shear modulus=10"
+    --set "Time stepping/Time step=0.01")
+# ... and past it (rho_s = 10 rho_f: the added-mass instability) it stops
+# with a message that names the step and the variant to try.
+ifem_add_prm_test(NAME fsi_explicit_past_edge
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS ${_coarse} --set "disc/Solid/Density=10"
+    --set "Time stepping/Time step=0.01"
+  EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = explicit.*Try FSI/Coupling scheme = subiterated")

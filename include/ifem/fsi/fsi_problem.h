@@ -12,10 +12,12 @@
 #include <ifem/base/time_stepping.h>
 #include <ifem/fluid/parameters.h>
 
+#include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/index_set.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
+#include <deal.II/base/timer.h>
 
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
@@ -228,8 +230,11 @@ namespace ifem
       [[noreturn]] void
       fail(const std::string &what);
 
-      ParameterHandler                         &prm;
-      MPI_Comm                                  comm;
+      ParameterHandler  &prm;
+      MPI_Comm           comm;
+      ConditionalOStream pcout;
+      /** Wall time of solid, coupling and fluid parts (printed by run()). */
+      mutable TimerOutput                       timer;
       fluid::NavierStokesParameters             fluid_params;
       OutputParameters                          output;
       CouplingScheme                            scheme;
@@ -253,7 +258,10 @@ namespace ifem
       unsigned int                  n_output_files   = 0;
       unsigned int                  last_output_step = 0;
       bool                          is_set_up        = false;
-      double                        wall_start       = 0;
+      /** The step being computed and its start time (for messages). */
+      unsigned int step_in_progress = 0;
+      double       time_n           = 0;
+      double       wall_start       = 0;
     };
 
     /** The scheme called @p name; InputError naming `FSI/Coupling scheme`. */
