@@ -468,36 +468,42 @@ namespace ifem
                 const double tau_c
                   = params.lsic ? rho * tau_lsic(u_norm, h, nu) : 0.;
 
-                // d tau / du: with S = sum_a |u.grad N_a| the element length
-                // is h = 2|u|/S, so tau_SUPG^-2 = (2/dt)^2 + S^2 + D^2 with
-                // D = nu S^2/|u|^2, and tau_LSIC/rho = |u|^2/S (Re_h > 3) or
-                // |u|^4/(3 nu S^2) (Re_h <= 3); S is piecewise linear in u.
-                // Without these terms Newton converges only linearly where
-                // tau is advection dominated. Only when tau follows the
+                // d tau / du. `full`: with S = sum_a |u.grad N_a| the
+                // element length is h = 2|u|/S, so tau_SUPG^-2 = (2/dt)^2 +
+                // S^2 + D^2 with D = nu S^2/|u|^2, and tau_LSIC/rho = |u|^2/S
+                // (Re_h > 3) or |u|^4/(3 nu S^2) (Re_h <= 3); S is piecewise
+                // linear in u. Its derivative grows like 1/|u| where the flow
+                // stops (walls) and jumps where u.grad N_a changes sign,
+                // which stalls Newton in transient runs; `magnitude` keeps h
+                // fixed and differentiates through |u| only, which is smooth
+                // and gives the fast convergence. Only when tau follows the
                 // evaluation point; zero where h falls back to the diameter.
                 Tensor<1, dim> dtau_du, dtau_c_du;
+                using TD      = NavierStokesParameters::TauDerivative;
+                const TD mode = params.tau_derivative != TD::automatic
+                                  ? params.tau_derivative
+                                  : (transient ? TD::magnitude : TD::full);
                 if (assemble_matrix && stabilization_point == nullptr
-                    && params.tau_derivative && h != diameter)
+                    && mode != TD::none && h != diameter)
                   {
-                    Tensor<1, dim> g;
-                    double         S = 0;
-                    for (const auto &grad_N : scalar_grads)
+                    const double n2 = u_norm * u_norm;
+                    if (mode == TD::full)
                       {
-                        const double c = u_stab[q] * grad_N;
-                        S += std::abs(c);
-                        g += (c > 0 ? 1. : (c < 0 ? -1. : 0.)) * grad_N;
-                      }
-                    const double         n2 = u_norm * u_norm;
-                    const double         D  = nu * S * S / n2;
-                    const Tensor<1, dim> dD
-                      = nu
-                        * (2. * S / n2 * g
-                           - 2. * S * S / (n2 * n2) * u_stab[q]);
-                    if (params.supg || params.pspg)
-                      dtau_du
-                        = -0.5 * tau * tau * tau * (2. * S * g + 2. * D * dD);
-                    if (params.lsic)
-                      {
+                        Tensor<1, dim> g;
+                        double         S = 0;
+                        for (const auto &grad_N : scalar_grads)
+                          {
+                            const double c = u_stab[q] * grad_N;
+                            S += std::abs(c);
+                            g += (c > 0 ? 1. : (c < 0 ? -1. : 0.)) * grad_N;
+                          }
+                        const double         D = nu * S * S / n2;
+                        const Tensor<1, dim> dD
+                          = nu
+                            * (2. * S / n2 * g
+                               - 2. * S * S / (n2 * n2) * u_stab[q]);
+                        dtau_du
+                          = -0.5 * tau * tau * tau * (2. * S * g + 2. * D * dD);
                         if (n2 / (nu * S) > 3.)
                           dtau_c_du
                             = rho * (2. / S * u_stab[q] - n2 / (S * S) * g);
@@ -506,6 +512,21 @@ namespace ifem
                                       * (4. * n2 / (S * S) * u_stab[q]
                                          - 2. * n2 * n2 / (S * S * S) * g);
                       }
+                    else
+                      {
+                        // h fixed: tau^-2 = ... + 4|u|^2/h^2 + ...,
+                        // tau_LSIC/rho = h|u|/2 or h^2|u|^2/(12 nu).
+                        dtau_du
+                          = -0.5 * tau * tau * tau * 8. / (h * h) * u_stab[q];
+                        if (u_norm * h / (2. * nu) > 3.)
+                          dtau_c_du = rho * h / (2. * u_norm) * u_stab[q];
+                        else
+                          dtau_c_du = rho * h * h / (6. * nu) * u_stab[q];
+                      }
+                    if (!params.supg && !params.pspg)
+                      dtau_du = 0;
+                    if (!params.lsic)
+                      dtau_c_du = 0;
                   }
 
                 Tensor<1, dim> f;

@@ -136,10 +136,14 @@ namespace ifem
                         "Without PSPG, Q1Q1 is not inf-sup stable.");
       prm.declare_entry("LSIC", "true", Patterns::Bool(), "");
       prm.declare_entry("Tau derivative",
-                        "true",
-                        Patterns::Bool(),
-                        "Include d tau/du (SUPG, PSPG, LSIC) in the Newton Jacobian "
-                        "(quadratic convergence where tau is advective).");
+                        "automatic",
+                        Patterns::Selection("none|magnitude|full|automatic"),
+                        "How d tau/du (SUPG, PSPG, LSIC) enters the Newton "
+                        "Jacobian: none; magnitude (through |u|, element "
+                        "length fixed; smooth); full (exact, also through "
+                        "the flow-direction length; non-smooth where the "
+                        "flow stops); automatic: full when steady, magnitude "
+                        "in time.");
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");
@@ -356,7 +360,13 @@ namespace ifem
       supg = prm.get_bool("SUPG");
       pspg = prm.get_bool("PSPG");
       lsic = prm.get_bool("LSIC");
-      tau_derivative = prm.get_bool("Tau derivative");
+      {
+        const std::string td = prm.get("Tau derivative");
+        tau_derivative       = td == "none"        ? TauDerivative::none
+                               : td == "full"      ? TauDerivative::full
+                               : td == "magnitude" ? TauDerivative::magnitude
+                                                   : TauDerivative::automatic;
+      }
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");

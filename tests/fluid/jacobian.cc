@@ -143,15 +143,20 @@ test()
   // 1. tau frozen, SUPG + PSPG + LSIC: the Jacobian is exact.
   NavierStokesParameters params = make_parameters<dim>();
   const double           frozen = mismatch<dim>(params, true);
-  // 2. tau following u, with d tau/du in the Jacobian: exact again.
+  // 2. tau following u, with the full d tau/du in the Jacobian: exact again.
+  params.tau_derivative  = NavierStokesParameters::TauDerivative::full;
   const double following = mismatch<dim>(params, false);
+  // The default, d tau/du through |u| only: in between.
+  params.tau_derivative  = NavierStokesParameters::TauDerivative::magnitude;
+  const double magnitude = mismatch<dim>(params, false);
   // 3. The same without d tau/du: the difference must be visible, which
   //    shows that the comparisons above can tell a wrong Jacobian.
-  params.tau_derivative = false;
+  params.tau_derivative = NavierStokesParameters::TauDerivative::none;
   const double without  = mismatch<dim>(params, false);
   if (root)
     std::cout << d << "max |J w - FD| / |J w|: tau frozen " << frozen
-              << "; tau(u) with d tau/du " << following << "; without d tau/du "
+              << "; tau(u) with d tau/du " << following
+              << "; with d tau/d|u| only " << magnitude << "; without d tau/du "
               << without << std::endl;
   ifem_tests::check(d + "Jacobian = FD with tau frozen", frozen < 1e-6);
   ifem_tests::check(d + "Jacobian = FD with d tau/du", following < 1e-6);

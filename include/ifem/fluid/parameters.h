@@ -100,9 +100,21 @@ namespace ifem
       bool supg = true;
       bool pspg = true;
       bool lsic = true;
-      /** `Stabilization/Tau derivative`: include d tau/du (SUPG, PSPG,
-          LSIC, through |u| and the element length) in the Jacobian. */
-      bool tau_derivative = true;
+      /** `Stabilization/Tau derivative`: how much of d tau/du (SUPG, PSPG,
+          LSIC) the Jacobian contains: none; magnitude (through |u| with the
+          element length fixed: smooth); full (also through
+          the flow-direction length: the exact derivative, but non-smooth
+          where the flow stops or turns); automatic (full for a steady
+          solve, where it gives quadratic convergence; magnitude in time,
+          where full stalls Newton). */
+      enum class TauDerivative
+      {
+        none,
+        magnitude,
+        full,
+        automatic
+      };
+      TauDerivative tau_derivative = TauDerivative::automatic;
 
       /** `Nonlinear solver` */
       double       newton_tolerance          = 1e-9;
