@@ -43,3 +43,12 @@ ifem_add_prm_test(NAME fsi_explicit_past_edge
   ARGS ${_coarse} --set "disc/Solid/Density=10"
     --set "Time stepping/Time step=0.01"
   EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = explicit.*Try FSI/Coupling scheme = subiterated")
+# The sub-iterated coupling where the explicit step fails at once
+# (rho_s = 100 rho_f; the explicit step stops in its second step): it stays
+# bounded, at the cost of ~40-70 Aitken iterations per step.
+ifem_add_prm_test(NAME fsi_subiterated_edge
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS ${_coarse} --set "disc/Solid/Density=100"
+    --set "Time stepping/Time step=0.01" --set "Time stepping/End time=0.1"
+    --set "FSI/Coupling scheme=subiterated" --set "FSI/Max sub-iterations=200"
+    --set "FSI/Sub-iteration absolute tolerance=1e-6")
