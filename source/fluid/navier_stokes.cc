@@ -807,6 +807,18 @@ namespace ifem
       bdf    = params.time.bdf_coefficients(current_step);
       bdf_dt = params.time.dt;
       make_constraints(current_time);
+      // Start Newton from the linear extrapolation 2 u^n - u^{n-1}, which
+      // is second-order close to the new solution.
+      if (current_step >= 2)
+        {
+          TrilinosWrappers::MPI::Vector guess(owned_dofs, comm),
+            tmp(owned_dofs, comm);
+          guess = old_solution;
+          guess *= 2.;
+          tmp = older_solution;
+          guess -= tmp;
+          solution = guess;
+        }
       try
         {
           const SolveInfo info
