@@ -172,6 +172,14 @@ namespace ifem
                         "paper (Section 2.2); subiterated: the step "
                         "repeated with the force at the new configuration "
                         "and Aitken relaxation of the solid velocity.");
+      prm.declare_entry("Position update",
+                        "euler",
+                        Patterns::Selection("euler|heun"),
+                        "explicit: x^{n+1} = x^n + dt v^{n+1}(x^n) (euler, "
+                        "the paper's) or with the average of v^{n+1} at x^n "
+                        "and at that Euler predictor (heun, second order in "
+                        "the kinematics: far smaller area drift of a "
+                        "rotating solid).");
       prm.declare_entry("Gravity",
                         "0, 0, 0",
                         Patterns::List(Patterns::Double(), 2, 3),
@@ -235,6 +243,7 @@ namespace ifem
       prm.enter_subsection("FSI");
       const auto names = split_names(prm.get("Solids"));
       scheme           = coupling_scheme_from_name(prm.get("Coupling scheme"));
+      heun_update      = prm.get("Position update") == "heun";
       {
         const auto g = Utilities::string_to_double(
           Utilities::split_string_list(prm.get("Gravity"), ','));
@@ -928,6 +937,22 @@ namespace ifem
               }
           };
 
+      // the power the solid puts into the fluid, both ways (Eq. 13b is the
+      // transpose of 13e at the same positions: they agree where no force
+      // lands on a wall)
+      const auto compute_power = [&]() {
+        TrilinosWrappers::MPI::Vector u_owned(ns->locally_owned_dofs(), comm);
+        u_owned = ns->get_solution();
+        for (unsigned int i = 0; i < solids.size(); ++i)
+          {
+            auto &s       = *solids[i];
+            s.power_fluid = s.spread * u_owned;
+            s.power_solid = 0;
+            for (unsigned int n = 0; n < s.force.size(); ++n)
+              s.power_solid += s.force[n] * v_new[i][n];
+          }
+      };
+
       if (scheme == CouplingScheme::explicit_step)
         {
           // Eq. 13a at x^n with a^n = (v^n - v^{n-1}) / dt, grad v^n
@@ -968,6 +993,31 @@ namespace ifem
               {
                 fail(e.what());
               }
+          compute_power();
+          if (heun_update)
+            {
+              // Heun's rule on the new fluid field: average the velocity at
+              // x^n and at the Euler predictor x^n + dt v. For a rotating
+              // solid the Euler update grows the area by (1 + w^2 dt^2) per
+              // step; Heun's by 1 + w^4 dt^4 / 4.
+              move_and_locate(v_new);
+              std::vector<std::vector<Tensor<1, dim>>> v_pred;
+              interpolate_velocities(v_pred);
+              for (unsigned int i = 0; i < solids.size(); ++i)
+                {
+                  try
+                    {
+                      check_velocities(*solids[i], v_pred[i]);
+                    }
+                  catch (const SolverFailure &e)
+                    {
+                      restore_solids();
+                      fail(e.what());
+                    }
+                  for (unsigned int n = 0; n < v_new[i].size(); ++n)
+                    v_new[i][n] = 0.5 * (v_new[i][n] + v_pred[i][n]);
+                }
+            }
         }
       else
         {
@@ -1068,25 +1118,13 @@ namespace ifem
                     v_k[i][n][c] += omega * r[j++];
               r_old = r;
             }
+          compute_power();
           if (!converged)
             {
               restore_solids();
               fail("the coupling sub-iterations did not converge in "
                    + std::to_string(max_subiterations) + " iterations");
             }
-        }
-
-      // the power the solid puts into the fluid, both ways (Eq. 13b is the
-      // transpose of 13e: they agree where no force lands on a wall)
-      TrilinosWrappers::MPI::Vector u_owned(ns->locally_owned_dofs(), comm);
-      u_owned = ns->get_solution();
-      for (unsigned int i = 0; i < solids.size(); ++i)
-        {
-          auto &s       = *solids[i];
-          s.power_fluid = s.spread * u_owned;
-          s.power_solid = 0;
-          for (unsigned int n = 0; n < s.force.size(); ++n)
-            s.power_solid += s.force[n] * v_new[i][n];
         }
 
       // x^{n+1} = x^n + dt v^{n+1}

@@ -147,62 +147,71 @@ main(int argc, char **argv)
                 << err << std::endl;
   }
 
-  // rigid rotation, two solids
-  {
-    const double     dt = 0.05, w = 1.;
-    const unsigned   n_steps = 20;
-    ParameterHandler prm;
-    auto             problem
-      = ifem_tests::make_fsi_problem<2>(prm,
-                                        with_dt(scene("-(y-0.5); x-0.5",
-                                                      "-(x-0.5); -(y-0.5)",
-                                                      "a, b",
-                                                      "output-rotation"),
-                                                dt)
-                                          + disc("a", "0.5, 0.5", 0.2)
-                                          + disc("b", "0.75, 0.5", 0.08));
-    problem->setup();
-    ifem_tests::check("two solids", problem->n_solids() == 2);
-    std::vector<std::vector<Point<2>>> X;
-    for (unsigned int i = 0; i < problem->n_solids(); ++i)
-      X.push_back(problem->get_solid(i).reference_positions());
-    for (unsigned int k = 0; k < n_steps; ++k)
-      problem->do_time_step();
-    const Point<2> c(0.5, 0.5);
-    // (I + dt W)^n with W = w [[0, -1], [1, 0]]: a rotation by n atan(w dt)
-    // scaled by (1 + w^2 dt^2)^(n/2)
-    const double phi   = n_steps * std::atan(w * dt);
-    const double scale = std::pow(1. + w * w * dt * dt, 0.5 * n_steps);
-    double       err   = 0;
-    for (unsigned int i = 0; i < problem->n_solids(); ++i)
-      {
-        const auto x = problem->get_solid(i).current_positions();
-        for (unsigned int n = 0; n < x.size(); ++n)
-          {
-            const Tensor<1, 2> r = X[i][n] - c;
-            const Point<2>     exact(
-              c[0] + scale * (std::cos(phi) * r[0] - std::sin(phi) * r[1]),
-              c[1] + scale * (std::sin(phi) * r[0] + std::cos(phi) * r[1]));
-            err = std::max(err, x[n].distance(exact));
-          }
-      }
-    ifem_tests::check_close("rotation: max node path error", err, 0, 1e-10);
-    auto        &st = problem->get_statistics();
-    const double dA = std::pow(1. + w * w * dt * dt, n_steps) - 1.;
-    for (const std::string name : {"a", "b"})
-      ifem_tests::check_close("rotation: " + name + "_volume_change",
-                              st.last_value(name + "_volume_change"),
-                              dA,
+  // rigid rotation, two solids; Euler and Heun position updates
+  for (const std::string update : {"euler", "heun"})
+    {
+      const double     dt = 0.05, w = 1.;
+      const unsigned   n_steps = 20;
+      ParameterHandler prm;
+      auto             problem
+        = ifem_tests::make_fsi_problem<2>(prm,
+                                          with_dt(scene("-(y-0.5); x-0.5",
+                                                        "-(x-0.5); -(y-0.5)",
+                                                        "a, b",
+                                                        "output-rotation"),
+                                                  dt)
+                                            + disc("a", "0.5, 0.5", 0.2)
+                                            + disc("b", "0.75, 0.5", 0.08),
+                                          {{"FSI/Position update", update}});
+      problem->setup();
+      ifem_tests::check("two solids", problem->n_solids() == 2);
+      std::vector<std::vector<Point<2>>> X;
+      for (unsigned int i = 0; i < problem->n_solids(); ++i)
+        X.push_back(problem->get_solid(i).reference_positions());
+      for (unsigned int k = 0; k < n_steps; ++k)
+        problem->do_time_step();
+      const Point<2> c(0.5, 0.5);
+      // Euler: (I + dt W)^n with W = w [[0, -1], [1, 0]], a rotation by
+      // n atan(w dt) scaled by (1 + w^2 dt^2)^(n/2). Heun on the frozen linear
+      // field: (I + dt W + dt^2 W^2 / 2)^n, W^2 = -w^2 I.
+      const double diag = update == "euler" ? 1. : 1. - 0.5 * w * w * dt * dt;
+      const double phi  = n_steps * std::atan2(w * dt, diag);
+      const double scale
+        = std::pow(diag * diag + w * w * dt * dt, 0.5 * n_steps);
+      double err = 0;
+      for (unsigned int i = 0; i < problem->n_solids(); ++i)
+        {
+          const auto x = problem->get_solid(i).current_positions();
+          for (unsigned int n = 0; n < x.size(); ++n)
+            {
+              const Tensor<1, 2> r = X[i][n] - c;
+              const Point<2>     exact(
+                c[0] + scale * (std::cos(phi) * r[0] - std::sin(phi) * r[1]),
+                c[1] + scale * (std::sin(phi) * r[0] + std::cos(phi) * r[1]));
+              err = std::max(err, x[n].distance(exact));
+            }
+        }
+      ifem_tests::check_close("rotation (" + update + "): max node path error",
+                              err,
+                              0,
                               1e-10);
-    // the FSI force is zero up to the 1e-12 stiffness
-    ifem_tests::check_close("rotation: a_force_x",
-                            st.last_value("a_force_x"),
-                            0,
-                            1e-9);
-    if (root)
-      std::cout << "rotation: max path error " << err << ", area change "
-                << st.last_value("a_volume_change") << " (exact " << dA << ")"
-                << std::endl;
-  }
+      auto        &st = problem->get_statistics();
+      const double dA = scale * scale - 1.;
+      for (const std::string name : {"a", "b"})
+        ifem_tests::check_close("rotation (" + update + "): " + name
+                                  + "_volume_change",
+                                st.last_value(name + "_volume_change"),
+                                dA,
+                                1e-10);
+      // the FSI force is zero up to the 1e-12 stiffness
+      ifem_tests::check_close("rotation (" + update + "): a_force_x",
+                              st.last_value("a_force_x"),
+                              0,
+                              1e-9);
+      if (root)
+        std::cout << "rotation (" + update + "): max path error " << err
+                  << ", area change " << st.last_value("a_volume_change")
+                  << " (exact " << dA << ")" << std::endl;
+    }
   return ifem_tests::exit_code();
 }

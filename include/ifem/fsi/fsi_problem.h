@@ -234,10 +234,12 @@ namespace ifem
       MPI_Comm           comm;
       ConditionalOStream pcout;
       /** Wall time of solid, coupling and fluid parts (printed by run()). */
-      mutable TimerOutput                       timer;
-      fluid::NavierStokesParameters             fluid_params;
-      OutputParameters                          output;
-      CouplingScheme                            scheme;
+      mutable TimerOutput           timer;
+      fluid::NavierStokesParameters fluid_params;
+      OutputParameters              output;
+      CouplingScheme                scheme;
+      /** `FSI/Position update = heun` (explicit scheme). */
+      bool                                      heun_update = false;
       Tensor<1, dim>                            gravity;
       double                                    max_velocity;
       double                                    subiteration_tolerance;
