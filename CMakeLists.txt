@@ -13,8 +13,13 @@ endif()
 
 # ccache is worth more than anything else for a deal.II code on 2 cores.
 find_program(CCACHE_PROGRAM ccache)
+# With precompiled headers ccache needs these sloppiness settings to cache
+# at all (otherwise nearly every call is "uncacheable").
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+    "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+    "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+    ${CCACHE_PROGRAM})
 endif()
 
 deal_ii_initialize_cached_variables()
