@@ -67,6 +67,20 @@ ifem_use_pch(ifem_exe)
 enable_testing()
 add_subdirectory(tests)
 
-install(TARGETS ifem ifem_exe EXPORT ifemTargets
-  LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+# `cmake --install build --prefix P` installs the headers, the library, the
+# executable and P/lib/cmake/ifem/ifemConfig.cmake, so that a program finds
+# it with find_package(ifem) and links ifem::ifem.
+include(CMakePackageConfigHelpers)
+install(TARGETS ifem EXPORT ifemTargets
+  LIBRARY DESTINATION lib ARCHIVE DESTINATION lib
+  INCLUDES DESTINATION include)
+set_target_properties(ifem_exe PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+install(TARGETS ifem_exe RUNTIME DESTINATION bin)
 install(DIRECTORY include/ifem DESTINATION include)
+install(EXPORT ifemTargets NAMESPACE ifem:: DESTINATION lib/cmake/ifem)
+configure_package_config_file(cmake/ifemConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/ifemConfig.cmake INSTALL_DESTINATION lib/cmake/ifem)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/ifemConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/ifemConfig.cmake
+  ${CMAKE_BINARY_DIR}/ifemConfigVersion.cmake DESTINATION lib/cmake/ifem)

@@ -98,3 +98,18 @@ foreach(_c base fluid solid coupling fsi)
     add_subdirectory(${_c})
   endif()
 endforeach()
+
+# The installed library: `cmake --install`, then the tutorial program of
+# doc/tutorial/step-1 configured with find_package(ifem), built and run.
+find_program(IFEM_CCACHE ccache)
+add_test(NAME tutorial_step_1
+  COMMAND ${CMAKE_COMMAND}
+    -DIFEM_BINARY_DIR=${CMAKE_BINARY_DIR}
+    -DINSTALL_DIR=${CMAKE_CURRENT_BINARY_DIR}/tutorial_step_1/install
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tutorial_step_1/build
+    -DTUTORIAL_DIR=${CMAKE_SOURCE_DIR}/doc/tutorial/step-1
+    -DPROGRAM=step-1
+    -DCCACHE=${IFEM_CCACHE}
+    -P ${CMAKE_SOURCE_DIR}/cmake/tutorial_test.cmake)
+set_tests_properties(tutorial_step_1 PROPERTIES TIMEOUT 900
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
