@@ -329,65 +329,32 @@ namespace ifem
               prm.leave_subsection();
               prm.leave_subsection();
 
-              // The node -> DoF map, in the solid's node order (by the
-              // x-component DoF index), and the fixed components.
-              const auto             &dh     = s->solid->get_dof_handler();
-              const auto             &fe     = dh.get_fe();
-              const unsigned int      n_dofs = dh.n_dofs();
-              std::vector<int>        is_node(n_dofs, 0);
-              std::vector<Point<dim>> point_of(n_dofs);
-              std::vector<std::array<types::global_dof_index, dim>> dofs_of(
-                n_dofs);
-              std::vector<std::array<bool, dim>> fixed_of(n_dofs);
-              for (auto &f : fixed_of)
-                f.fill(false);
-              FEValues<dim>                        fv(fe,
-                               Quadrature<dim>(fe.get_unit_support_points()),
-                               update_quadrature_points);
+              // The node -> DoF map is the solid's; the driver adds which
+              // components of each node its Dirichlet boundaries hold.
+              const auto &dh = s->solid->get_dof_handler();
+              const auto &fe = dh.get_fe();
+              s->node_dofs   = s->solid->node_dof_indices();
+              std::vector<int> node_of_x_dof(dh.n_dofs(), -1);
+              for (unsigned int n = 0; n < s->node_dofs.size(); ++n)
+                node_of_x_dof[s->node_dofs[n][0]] = n;
+              std::array<bool, dim> not_fixed;
+              not_fixed.fill(false);
+              s->fixed.assign(s->node_dofs.size(), not_fixed);
               std::vector<types::global_dof_index> cd(fe.n_dofs_per_cell());
               for (const auto &cell : dh.active_cell_iterators())
-                {
-                  fv.reinit(cell);
-                  cell->get_dof_indices(cd);
-                  for (unsigned int i = 0; i < cd.size(); ++i)
-                    if (fe.system_to_component_index(i).first == 0)
-                      {
-                        const unsigned int base
-                          = fe.system_to_component_index(i).second;
-                        is_node[cd[i]]  = 1;
-                        point_of[cd[i]] = fv.quadrature_point(i);
-                        for (unsigned int j = 0; j < cd.size(); ++j)
-                          if (fe.system_to_component_index(j).second == base)
-                            dofs_of[cd[i]]
-                                   [fe.system_to_component_index(j).first]
-                              = cd[j];
-                      }
-                  for (const unsigned int f : cell->face_indices())
-                    if (cell->face(f)->at_boundary())
-                      for (const auto &clamp : clamps)
-                        if (cell->face(f)->boundary_id() == clamp.first)
+                for (const unsigned int f : cell->face_indices())
+                  if (cell->face(f)->at_boundary())
+                    for (const auto &clamp : clamps)
+                      if (cell->face(f)->boundary_id() == clamp.first)
+                        {
+                          cell->get_dof_indices(cd);
                           for (unsigned int i = 0; i < cd.size(); ++i)
                             if (fe.system_to_component_index(i).first == 0
                                 && fe.has_support_on_face(i, f))
                               for (unsigned int d = 0; d < dim; ++d)
-                                fixed_of[cd[i]][d]
-                                  = fixed_of[cd[i]][d] || clamp.second[d];
-                }
-              for (unsigned int g = 0; g < n_dofs; ++g)
-                if (is_node[g])
-                  {
-                    s->node_dofs.push_back(dofs_of[g]);
-                    s->fixed.push_back(fixed_of[g]);
-                  }
-              const auto &X = s->solid->reference_positions();
-              AssertThrow(X.size() == s->node_dofs.size(),
-                          ExcMessage("fsi: the solid's node numbering is not "
-                                     "the one this driver expects"));
-              for (unsigned int n = 0; n < X.size(); ++n)
-                AssertThrow(X[n].distance(point_of[s->node_dofs[n][0]])
-                              <= 1e-10 * (1. + X[n].norm()),
-                            ExcMessage("fsi: the solid's node order is not "
-                                       "the one this driver expects"));
+                                if (clamp.second[d])
+                                  s->fixed[node_of_x_dof[cd[i]]][d] = true;
+                        }
             }
           catch (const InputError &e)
             {

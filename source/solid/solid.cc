@@ -1247,6 +1247,13 @@ namespace ifem
     }
 
     template <int dim>
+    const std::vector<std::array<types::global_dof_index, dim>> &
+    Solid<dim>::node_dof_indices() const
+    {
+      return node_dofs;
+    }
+
+    template <int dim>
     std::vector<Point<dim>>
     Solid<dim>::current_positions() const
     {

@@ -126,6 +126,13 @@ namespace ifem
       const std::vector<Point<dim>> &
       reference_positions() const;
 
+      /**
+       * The displacement DoF of each component of each node, in the order
+       * of reference_positions().
+       */
+      const std::vector<std::array<types::global_dof_index, dim>> &
+      node_dof_indices() const;
+
       /** x_a = X_a + u_a. */
       std::vector<Point<dim>>
       current_positions() const;
