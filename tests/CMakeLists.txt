@@ -93,7 +93,7 @@ function(ifem_add_prm_test)
 endfunction()
 
 # Each component keeps its tests in its own folder and list file.
-foreach(_c base fluid solid coupling fsi)
+foreach(_c base fluid solid coupling fsi scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_c}/CMakeLists.txt)
     add_subdirectory(${_c})
   endif()
