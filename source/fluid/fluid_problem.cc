@@ -7,6 +7,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -20,6 +21,20 @@ namespace ifem
     {
       NavierStokesParameters::declare_parameters(prm);
       OutputParameters::declare_parameters(prm, "output-fluid");
+      prm.enter_subsection("Output");
+      prm.declare_entry("Checkpoint interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "Write a checkpoint (Output directory/checkpoint.*: "
+                        "mesh, solution, the old solutions of BDF2, time and "
+                        "step) every n-th time step; 0: never.");
+      prm.declare_entry("Restart",
+                        "false",
+                        Patterns::Bool(),
+                        "Continue from the checkpoint in the Output "
+                        "directory: statistics.csv is kept up to the "
+                        "checkpoint's step and appended from there on.");
+      prm.leave_subsection();
       Monitors<dim>::declare_parameters(prm);
     }
 
@@ -29,6 +44,13 @@ namespace ifem
     {
       params.parse_parameters(prm, dim);
       output.parse_parameters(prm);
+      prm.enter_subsection("Output");
+      checkpoint_interval = prm.get_integer("Checkpoint interval");
+      restart             = prm.get_bool("Restart");
+      prm.leave_subsection();
+      if ((restart || checkpoint_interval > 0) && params.time.is_steady())
+        throw InputError("Output/Restart and Output/Checkpoint interval need "
+                         "a transient Time stepping/Scheme (bdf1 or bdf2)");
       monitors = std::make_unique<Monitors<dim>>();
       monitors->parse_parameters(prm);
       ns = std::make_unique<NavierStokes<dim>>(MPI_COMM_WORLD, params);
@@ -85,10 +107,36 @@ namespace ifem
       write_parameters(prm, output.file("parameters.prm"));
       statistics
         = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
-      PVDRecord record(output.file("solution.pvd"));
+      PVDRecord         record(output.file("solution.pvd"));
+      const std::string checkpoint = output.file("checkpoint");
 
-      ns->make_mesh();
-      ns->setup();
+      if (restart)
+        {
+          ns->load(checkpoint);
+          // Keep the rows up to the checkpoint (one per step), drop those a
+          // run written past it may have left.
+          statistics->read(output.file("statistics.csv"));
+          statistics->truncate(ns->step_number());
+          // The field files written so far stay in the series.
+          if (output.write_fields && output.interval > 0)
+            for (unsigned int s = 0; s <= ns->step_number();
+                 s += output.interval)
+              {
+                const std::string name
+                  = "solution-" + Utilities::int_to_string(s, 4) + ".pvtu";
+                if (std::filesystem::exists(output.file(name)))
+                  record.add(s * params.time.dt, name);
+              }
+          if (Utilities::MPI::this_mpi_process(comm) == 0)
+            std::cout << "restart from '" << checkpoint << "' at step "
+                      << ns->step_number() << ", t = " << ns->time()
+                      << std::endl;
+        }
+      else
+        {
+          ns->make_mesh();
+          ns->setup();
+        }
       // A probe outside the domain is bad input: stop before the solve.
       monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
       if (Utilities::MPI::this_mpi_process(comm) == 0)
@@ -122,9 +170,10 @@ namespace ifem
       else
         {
           const unsigned int n_steps = params.time.n_steps();
-          if (output.interval > 0)
+          if (output.interval > 0 && !restart)
             write_fields(0);
-          for (unsigned int step = 1; step <= n_steps; ++step)
+          for (unsigned int step = ns->step_number() + 1; step <= n_steps;
+               ++step)
             {
               Timer     step_timer(comm, true);
               SolveInfo info;
@@ -141,6 +190,8 @@ namespace ifem
               if ((output.interval > 0 && step % output.interval == 0)
                   || (output.interval == 0 && step == n_steps))
                 write_fields(step);
+              if (checkpoint_interval > 0 && step % checkpoint_interval == 0)
+                ns->save(checkpoint);
             }
         }
 

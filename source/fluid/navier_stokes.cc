@@ -21,6 +21,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace ifem
@@ -100,11 +102,10 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::make_mesh()
+    NavierStokes<dim>::make_coarse_mesh()
     {
-      TimerOutput::Scope scope(timer, "mesh");
       // p4est needs the periodic pairs on the coarse mesh, so the mesh is
-      // created unrefined and refined here.
+      // created unrefined and refined in make_mesh().
       MeshParameters coarse         = params.mesh;
       coarse.global_refinements     = 0;
       coarse.local_refinement_boxes = {};
@@ -138,7 +139,14 @@ namespace ifem
                                  "boundary id "
                                + std::to_string(id));
         }
+    }
 
+    template <int dim>
+    void
+    NavierStokes<dim>::make_mesh()
+    {
+      TimerOutput::Scope scope(timer, "mesh");
+      make_coarse_mesh();
       triangulation.refine_global(params.mesh.global_refinements);
       for (const auto &box : params.mesh.local_refinement_boxes)
         {
@@ -201,6 +209,7 @@ namespace ifem
       older_solution.reinit(owned_dofs, relevant_dofs, comm);
       time_derivative.reinit(owned_dofs, relevant_dofs, comm);
       has_external_force = false;
+      has_extra_mass     = false;
     }
 
     template <int dim>
@@ -638,6 +647,38 @@ namespace ifem
                                                           system_rhs);
           }
 
+      // The extra lumped mass: a 1 x 1 "cell" per DoF, so that a
+      // constrained DoF's term is condensed onto its masters exactly as the
+      // cell terms are (the sparsity pattern couples the masters of one
+      // DoF: they belong to the same cell).
+      if (has_extra_mass && transient)
+        {
+          FullMatrix<double>                   one_matrix(1, 1);
+          Vector<double>                       one_rhs(1);
+          std::vector<types::global_dof_index> one(1);
+          for (const auto i : owned_dofs)
+            {
+              const double m = extra_mass[i];
+              if (m == 0.)
+                continue;
+              one[0]     = i;
+              one_rhs(0) = -m
+                           * (a0 * evaluation_point[i] + a1 * old_solution[i]
+                              + a2 * older_solution[i]);
+              one_matrix(0, 0) = m * a0;
+              if (assemble_matrix)
+                zero_constraints.distribute_local_to_global(one_matrix,
+                                                            one_rhs,
+                                                            one,
+                                                            system_matrix,
+                                                            system_rhs);
+              else
+                zero_constraints.distribute_local_to_global(one_rhs,
+                                                            one,
+                                                            system_rhs);
+            }
+        }
+
       if (assemble_matrix)
         system_matrix.compress(VectorOperation::add);
       system_rhs.compress(VectorOperation::add);
@@ -870,9 +911,131 @@ namespace ifem
       std::vector<TrilinosWrappers::MPI::Vector *> out_ptr
         = {&out[0], &out[1], &out[2], &out[3]};
       transfer.interpolate(out_ptr);
+      // Only the hanging node and periodicity constraints are made to hold:
+      // zero_constraints would also zero u^n, u^{n-1} and du/dt at the
+      // Dirichlet DoFs (an inflow), a wrong old state for the next BDF2 step.
+      AffineConstraints<double> hanging(relevant_dofs);
+      DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+      if (!periodic_dof_faces.empty())
+        DoFTools::make_periodicity_constraints<dim, dim>(periodic_dof_faces,
+                                                         hanging);
+      hanging.close();
       for (auto &v : out)
-        zero_constraints.distribute(v);
+        hanging.distribute(v);
       constraints.distribute(out[0]);
+      solution        = out[0];
+      old_solution    = out[1];
+      older_solution  = out[2];
+      time_derivative = out[3];
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::save(const std::string &prefix) const
+    {
+      TimerOutput::Scope scope(timer, "checkpoint");
+      parallel::distributed::SolutionTransfer<dim,
+                                              TrilinosWrappers::MPI::Vector>
+        transfer(dof_handler);
+      const std::vector<const TrilinosWrappers::MPI::Vector *> in
+        = {&solution, &old_solution, &older_solution, &time_derivative};
+      transfer.prepare_for_serialization(in);
+      triangulation.save(prefix + ".mesh");
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::ofstream out(prefix + ".state");
+          out << std::setprecision(17);
+          out << "ifem-fluid-checkpoint 1\n"
+              << "dim " << dim << "\n"
+              << "time " << current_time << "\n"
+              << "step " << current_step << "\n"
+              << "dt " << params.time.dt << "\n"
+              << "bdf " << bdf[0] << ' ' << bdf[1] << ' ' << bdf[2] << "\n"
+              << "bdf_dt " << bdf_dt << "\n"
+              << "cells " << triangulation.n_global_active_cells() << "\n"
+              << "dofs " << dof_handler.n_dofs() << "\n";
+          out.flush();
+          if (!out)
+            throw InputError("cannot write the checkpoint file '" + prefix
+                             + ".state'");
+        }
+      MPI_Barrier(comm);
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::load(const std::string &prefix)
+    {
+      TimerOutput::Scope scope(timer, "checkpoint");
+      const std::string  state_file = prefix + ".state";
+      std::ifstream      in(state_file);
+      if (!in)
+        throw InputError("cannot read the checkpoint file '" + state_file
+                         + "' (Output/Restart needs a run with Output/"
+                           "Checkpoint interval > 0 in the same Output "
+                           "directory)");
+      std::map<std::string, std::vector<double>> entries;
+      std::string                                line;
+      std::getline(in, line);
+      if (line.rfind("ifem-fluid-checkpoint", 0) != 0)
+        throw InputError("'" + state_file + "' is not a fluid checkpoint");
+      while (std::getline(in, line))
+        {
+          std::istringstream ls(line);
+          std::string        key;
+          ls >> key;
+          double v;
+          while (ls >> v)
+            entries[key].push_back(v);
+        }
+      for (const std::string key :
+           {"dim", "time", "step", "dt", "bdf", "bdf_dt", "cells", "dofs"})
+        if (entries[key].empty() || (key == "bdf" && entries[key].size() != 3))
+          throw InputError("'" + state_file + "': the entry '" + key
+                           + "' is missing");
+      if (entries["dim"][0] != dim)
+        throw InputError("'" + state_file + "' is a checkpoint of a "
+                         + std::to_string(int(entries["dim"][0]))
+                         + "d fluid, this is " + std::to_string(dim) + "d");
+      const double dt = entries["dt"][0];
+      if (std::abs(dt - params.time.dt) > 1e-12 * dt)
+        {
+          std::ostringstream os;
+          os << std::setprecision(17)
+             << "Time stepping/Time step = " << params.time.dt
+             << " differs from the dt = " << dt << " of the checkpoint '"
+             << state_file << "' (BDF2 with a changed step is not implemented)";
+          throw InputError(os.str());
+        }
+
+      dof_handler.clear();
+      triangulation.clear();
+      make_coarse_mesh();
+      triangulation.load(prefix + ".mesh");
+      if (triangulation.n_global_active_cells() != entries["cells"][0])
+        throw InputError("'" + prefix
+                         + ".mesh' does not fit the Mesh parameters (the "
+                           "coarse mesh differs)");
+
+      current_time = entries["time"][0];
+      current_step = static_cast<unsigned int>(entries["step"][0]);
+      bdf    = {{entries["bdf"][0], entries["bdf"][1], entries["bdf"][2]}};
+      bdf_dt = entries["bdf_dt"][0];
+      setup_dofs();
+      AssertThrow(dof_handler.n_dofs() == entries["dofs"][0],
+                  ExcMessage("checkpoint: the number of DoFs differs"));
+
+      parallel::distributed::SolutionTransfer<dim,
+                                              TrilinosWrappers::MPI::Vector>
+                                                 transfer(dof_handler);
+      std::vector<TrilinosWrappers::MPI::Vector> out(
+        4,
+        TrilinosWrappers::MPI::Vector(owned_dofs, comm));
+      std::vector<TrilinosWrappers::MPI::Vector *> out_ptr
+        = {&out[0], &out[1], &out[2], &out[3]};
+      transfer.deserialize(out_ptr);
+      // The saved vectors satisfied the constraints; they are taken as they
+      // are, so that the next step starts from bit-identical data.
       solution        = out[0];
       old_solution    = out[1];
       older_solution  = out[2];
@@ -922,6 +1085,33 @@ namespace ifem
     NavierStokes<dim>::clear_external_force()
     {
       has_external_force = false;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::set_extra_mass(const TrilinosWrappers::MPI::Vector &m)
+    {
+      if (m.size() == 0 || m.linfty_norm() == 0.)
+        {
+          has_extra_mass = false;
+          extra_mass.clear();
+          return;
+        }
+      extra_mass.reinit(owned_dofs, comm);
+      extra_mass = m;
+      // Pressure entries carry no inertia; zero them.
+      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(indices);
+            for (unsigned int k = 0; k < indices.size(); ++k)
+              if (fe.system_to_component_index(k).first == dim
+                  && owned_dofs.is_element(indices[k]))
+                extra_mass[indices[k]] = 0;
+          }
+      extra_mass.compress(VectorOperation::insert);
+      has_extra_mass = extra_mass.linfty_norm() != 0.;
     }
 
     template <int dim>

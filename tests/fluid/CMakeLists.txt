@@ -55,3 +55,11 @@ ifem_add_test(NAME fluid_dfg_2d2 SOURCE dfg_check.cc COMPONENTS base fluid
 # DFG 3D-1Z-like (see the note in the .prm): runs the scene; its cD and cL
 # are discussed in doc/fluid.md.
 ifem_add_prm_test(NAME fluid_dfg_3d1z PRM ${CMAKE_SOURCE_DIR}/prm/dfg_3d1z.prm LABELS benchmark TIMEOUT 7200)
+# The extra lumped mass of NavierStokes::set_extra_mass: (M_fluid + m) a = F
+# in a periodic box.
+ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid MPI 2)
+# Checkpoint/restart: N steps = N/2 + restart + N/2 (statistics.csv), with
+# hanging nodes, 1 and 2 ranks.
+ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)
+ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)

@@ -56,7 +56,9 @@ make_parameters()
 // for the Jacobian and for every residual of the finite differences.
 template <int dim>
 double
-mismatch(const NavierStokesParameters &params, const bool frozen)
+mismatch(const NavierStokesParameters &params,
+         const bool                    frozen,
+         const bool                    with_extra_mass = false)
 {
   const MPI_Comm    comm = MPI_COMM_WORLD;
   NavierStokes<dim> ns(comm, params);
@@ -77,6 +79,16 @@ mismatch(const NavierStokesParameters &params, const bool frozen)
     g = v;
     return g;
   };
+  if (with_extra_mass)
+    {
+      // A random positive lumped mass on every DoF (set_extra_mass drops
+      // the pressure entries), hanging and Dirichlet DoFs included.
+      TrilinosWrappers::MPI::Vector m(ns.locally_owned_dofs(), comm);
+      for (const auto i : ns.locally_owned_dofs())
+        m[i] = 0.01 * (1.5 + rnd(gen));
+      m.compress(VectorOperation::insert);
+      ns.set_extra_mass(m);
+    }
   const TrilinosWrappers::MPI::Vector u = random_vector(ns.get_constraints());
   ns.set_old_solutions(random_vector(ns.get_constraints()),
                        random_vector(ns.get_constraints()));
@@ -143,6 +155,8 @@ test()
   // 1. tau frozen, SUPG + PSPG + LSIC: the Jacobian is exact.
   NavierStokesParameters params = make_parameters<dim>();
   const double           frozen = mismatch<dim>(params, true);
+  // 1b. The same with an extra lumped mass (NavierStokes::set_extra_mass).
+  const double frozen_mass = mismatch<dim>(params, true, true);
   // 2. tau following u, with the full d tau/du in the Jacobian: exact again.
   params.tau_derivative  = NavierStokesParameters::TauDerivative::full;
   const double following = mismatch<dim>(params, false);
@@ -155,10 +169,12 @@ test()
   const double without  = mismatch<dim>(params, false);
   if (root)
     std::cout << d << "max |J w - FD| / |J w|: tau frozen " << frozen
+              << "; tau frozen with extra mass " << frozen_mass
               << "; tau(u) with d tau/du " << following
               << "; with d tau/d|u| only " << magnitude << "; without d tau/du "
               << without << std::endl;
   ifem_tests::check(d + "Jacobian = FD with tau frozen", frozen < 1e-6);
+  ifem_tests::check(d + "Jacobian = FD with extra mass", frozen_mass < 1e-6);
   ifem_tests::check(d + "Jacobian = FD with d tau/du", following < 1e-6);
   ifem_tests::check(d + "omitting d tau/du is visible", without > 1e-4);
 }

@@ -60,6 +60,9 @@ namespace ifem
       std::unique_ptr<NavierStokes<dim>> ns;
       std::unique_ptr<Monitors<dim>>     monitors;
       std::unique_ptr<Statistics>        statistics;
+      /** `Output/Checkpoint interval` and `Output/Restart`. */
+      unsigned int checkpoint_interval = 0;
+      bool         restart             = false;
     };
   } // namespace fluid
 } // namespace ifem

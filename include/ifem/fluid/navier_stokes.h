@@ -141,12 +141,71 @@ namespace ifem
       clear_external_force();
 
       /**
+       * An extra lumped (diagonal) mass @p m, a vector on the locally owned
+       * DoFs of dof_handler (velocity entries; pressure entries are
+       * ignored), for the semi-implicit IFEM variant in which the solid's
+       * excess inertia (rho_s - rho_f) moves with the fluid. In a transient
+       * step, DoF i of the momentum residual gets
+       *   m_i (a_0 u_i^{n+1} + a_1 u_i^n + a_2 u_i^{n-1}) / dt,
+       * the same BDF derivative the fluid's mass term uses, and the Jacobian
+       * m_i a_0 / dt on its diagonal; both are condensed with the zero
+       * constraints as the cell terms are (a constrained DoF's mass goes to
+       * its masters). A zero vector, or one of size 0, switches it off, and
+       * then it costs nothing. The vector keeps its meaning until the next
+       * call; refine_flagged_cells() drops it (its layout changes). It has
+       * no effect in steady solves.
+       */
+      void
+      set_extra_mass(const TrilinosWrappers::MPI::Vector &m);
+
+      /**
        * A body force per unit volume (dim components, or dim + 1 with the
        * last ignored), evaluated at the new time level; replaces the
        * `Body force` of the parameters. nullptr removes it.
        */
       void
       set_body_force(std::shared_ptr<Function<dim>> force);
+
+      /**
+       * @name Checkpoint and restart
+       *
+       * save() writes the state a time step needs to continue: the mesh
+       * (parallel::distributed::Triangulation::save, so adaptively refined
+       * meshes too), the solution u^{n+1}, the old solutions u^n and
+       * u^{n-1} of BDF2 and du/dt (parallel::distributed::SolutionTransfer::
+       * prepare_for_serialization), and PREFIX.state, a text file with
+       * time, step number, dt and the BDF coefficients of the last step.
+       * Files: PREFIX.state, PREFIX.mesh, PREFIX.mesh.info,
+       * PREFIX.mesh_fixed.data. All ranks call it collectively.
+       *
+       * load() reads such a checkpoint: it recreates the coarse mesh from
+       * the `Mesh` parameters (as make_mesh() does, with the periodic
+       * pairs), loads the refinement and the vectors, and rebuilds DoFs,
+       * constraints and matrices; it replaces make_mesh() + setup(). The
+       * next advance() then computes bit-for-bit (to solver tolerance) what
+       * it would have computed without the interruption, on the same
+       * number of ranks (on another number of ranks the partition changes,
+       * so results agree to solver tolerance). The external force and the
+       * extra mass are not part of the checkpoint: set them again. The
+       * `Time stepping/Time step` must be the checkpoint's dt (an
+       * InputError names both otherwise), as must the `Mesh` coarse mesh.
+       *
+       * @code
+       *   ns.save(dir + "/checkpoint");          // every n steps
+       *   // ... later, in a new run with the same parameters:
+       *   NavierStokes<2> ns(MPI_COMM_WORLD, params);
+       *   ns.load(dir + "/checkpoint");          // instead of make_mesh/setup
+       *   while (ns.time() < end) ns.advance();
+       * @endcode
+       * A driver that checkpoints more than the fluid (FSIProblem) calls
+       * save()/load() with its own prefix and stores its own state beside.
+       */
+      /** @{ */
+      void
+      save(const std::string &prefix) const;
+      void
+      load(const std::string &prefix);
+      /** @} */
 
       /**
        * Writes solution-NNNN.pvtu (velocity, pressure, subdomain) into
@@ -237,6 +296,10 @@ namespace ifem
       /** @} */
 
     private:
+      /** The coarse mesh of the `Mesh` parameters, the periodic pairs
+          declared to p4est and the boundary ids checked. */
+      void
+      make_coarse_mesh();
       void
       setup_dofs();
       void
@@ -273,6 +336,8 @@ namespace ifem
       TrilinosWrappers::MPI::Vector  time_derivative;
       TrilinosWrappers::MPI::Vector  external_force; // owned, condensed
       bool                           has_external_force = false;
+      TrilinosWrappers::MPI::Vector  extra_mass; // owned, velocity entries
+      bool                           has_extra_mass = false;
 
       std::vector<std::unique_ptr<Function<dim>>> boundary_functions;
       std::shared_ptr<Function<dim>>              body_force;

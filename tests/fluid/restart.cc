@@ -1,0 +1,143 @@
+// Checkpoint/restart of the fluid driver (Output/Checkpoint interval,
+// Output/Restart; NavierStokes::save/load): DFG 2D-2 on a coarse mesh with a
+// local refinement box (hanging nodes), BDF2, during the inflow ramp (time-
+// dependent Dirichlet data), direct solver:
+//   (a) N steps in one run;
+//   (b) N/2 steps with a checkpoint every N/4 steps (the last one, at N/2,
+//       overwrites the first), then a restart to N in the same Output
+//       directory.
+// The statistics.csv of (b) must equal that of (a) in every column but the
+// wall time, to 1e-9 relative (they are identical up to round-off of the
+// same operations: the restart continues bit-for-bit), with one row per
+// step. Then a restart with another time step must be refused, naming it.
+//   restart PRM
+#include <ifem/base/exceptions.h>
+#include <ifem/base/parameters.h>
+#include <ifem/fluid/fluid_problem.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "../tests.h"
+
+using namespace dealii;
+
+std::map<std::string, std::vector<double>>
+read_csv(const std::string &filename)
+{
+  std::ifstream in(filename);
+  ifem_tests::check("can read " + filename, static_cast<bool>(in));
+  std::string line;
+  std::getline(in, line);
+  const auto names = Utilities::split_string_list(line, ',');
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line))
+    {
+      const auto fields = Utilities::split_string_list(line, ',');
+      for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
+        columns[names[i]].push_back(std::stod(fields[i]));
+    }
+  return columns;
+}
+
+void
+run(const std::string                                      &prm_file,
+    const std::vector<std::pair<std::string, std::string>> &extra)
+{
+  std::vector<std::pair<std::string, std::string>> overrides
+    = {{"Mesh/Global refinements", "1"},
+       {"Mesh/Local refinement boxes", "0.1,0.1 : 0.4,0.3 : 1"},
+       {"Time stepping/Time step", "0.02"},
+       {"Output/Write fields", "false"}};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  ParameterHandler prm;
+  ifem::declare_top_level_parameters(prm);
+  ifem::fluid::FluidProblem<2>::declare_parameters(prm);
+  ifem::parse_parameters(prm, ifem::read_file(prm_file), prm_file, overrides);
+  ifem::fluid::FluidProblem<2> problem(prm);
+  std::ofstream                log("driver.log", std::ios::app);
+  std::streambuf              *stdout_buffer = std::cout.rdbuf(log.rdbuf());
+  try
+    {
+      problem.run();
+    }
+  catch (...)
+    {
+      std::cout.rdbuf(stdout_buffer);
+      throw;
+    }
+  std::cout.rdbuf(stdout_buffer);
+}
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  if (argc < 2)
+    return 1;
+  const std::string prm = argv[1];
+
+  // (a) 12 steps at once.
+  run(prm,
+      {{"Output/Output directory", "full"},
+       {"Time stepping/End time", "0.24"}});
+  // (b) 6 steps with checkpoints every 3 steps, then a restart to 12.
+  run(prm,
+      {{"Output/Output directory", "restarted"},
+       {"Time stepping/End time", "0.12"},
+       {"Output/Checkpoint interval", "3"}});
+  run(prm,
+      {{"Output/Output directory", "restarted"},
+       {"Time stepping/End time", "0.24"},
+       {"Output/Restart", "true"}});
+
+  // A restart with another dt is bad input naming the entry.
+  bool refused = false;
+  try
+    {
+      run(prm,
+          {{"Output/Output directory", "restarted"},
+           {"Time stepping/Time step", "0.01"},
+           {"Time stepping/End time", "0.24"},
+           {"Output/Restart", "true"}});
+    }
+  catch (const ifem::InputError &e)
+    {
+      refused = std::string(e.what()).find("Time stepping/Time step")
+                != std::string::npos;
+    }
+  ifem_tests::check("restart with another dt is refused, naming it", refused);
+
+  if (root)
+    {
+      auto a = read_csv("full/statistics.csv");
+      auto b = read_csv("restarted/statistics.csv");
+      ifem_tests::check("12 rows in the full run", a["step"].size() == 12);
+      ifem_tests::check("12 rows after the restart", b["step"].size() == 12);
+      ifem_tests::check("same columns", a.size() == b.size());
+      double max_rel = 0;
+      for (const auto &[name, values] : a)
+        {
+          if (name == "wall_time")
+            continue;
+          const auto &other = b[name];
+          ifem_tests::check("column " + name + " complete",
+                            other.size() == values.size());
+          for (unsigned int i = 0; i < values.size() && i < other.size(); ++i)
+            max_rel = std::max(max_rel,
+                               std::abs(values[i] - other[i])
+                                 / std::max(std::abs(values[i]), 1e-3));
+        }
+      std::cout << "statistics.csv of 12 steps vs 6 + restart + 6: "
+                << (max_rel <= 1e-9 ? "equal to 1e-9" : "DIFFERENT")
+                << std::endl;
+      std::cerr << "max relative difference " << max_rel << std::endl;
+      ifem_tests::check_close("restart = uninterrupted run", max_rel, 0, 1e-9);
+    }
+  return ifem_tests::exit_code();
+}
