@@ -210,6 +210,9 @@ namespace ifem
       time_derivative.reinit(owned_dofs, relevant_dofs, comm);
       has_external_force = false;
       has_extra_mass     = false;
+      jacobian_valid     = false;
+      direct_solver.reset();
+      preconditioner.reset();
     }
 
     template <int dim>
@@ -359,7 +362,12 @@ namespace ifem
                                assemble_matrix ? "assemble Jacobian"
                                                : "assemble residual");
       if (assemble_matrix)
-        system_matrix = 0;
+        {
+          system_matrix = 0;
+          // A matrix assembled from outside newton() is not the one the
+          // kept factorization belongs to.
+          jacobian_valid = false;
+        }
       system_rhs = 0;
 
       const TrilinosWrappers::MPI::Vector &stab_point
@@ -689,19 +697,29 @@ namespace ifem
     template <int dim>
     unsigned int
     NavierStokes<dim>::solve_linear(TrilinosWrappers::MPI::Vector       &update,
-                                    const TrilinosWrappers::MPI::Vector &rhs)
+                                    const TrilinosWrappers::MPI::Vector &rhs,
+                                    const bool new_matrix)
     {
       TimerOutput::Scope scope(timer, "linear solve");
       update   = 0;
       using LS = NavierStokesParameters::LinearSolver;
       if (params.linear_solver == LS::direct)
         {
-          SolverControl                                  control(1, 0);
-          TrilinosWrappers::SolverDirect::AdditionalData data(
-            false,
-            params.direct_solver_type);
-          TrilinosWrappers::SolverDirect solver(control, data);
-          solver.solve(system_matrix, update, rhs);
+          // The factorization is kept, so that a reused Jacobian costs
+          // only the forward and backward substitution.
+          if (new_matrix || !direct_solver)
+            {
+              direct_solver.reset();
+              direct_control = std::make_unique<SolverControl>(1, 0);
+              TrilinosWrappers::SolverDirect::AdditionalData data(
+                false,
+                params.direct_solver_type);
+              direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
+                *direct_control,
+                data);
+              direct_solver->initialize(system_matrix);
+            }
+          direct_solver->solve(update, rhs);
           return 0;
         }
 
@@ -712,12 +730,13 @@ namespace ifem
         control,
         typename SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
           params.gmres_restart));
-      try
+      if (new_matrix || !preconditioner)
         {
+          preconditioner.reset();
           if (params.preconditioner
               == NavierStokesParameters::Preconditioner::amg)
             {
-              TrilinosWrappers::PreconditionAMG                 amg;
+              auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
               TrilinosWrappers::PreconditionAMG::AdditionalData data;
               data.elliptic              = false;
               data.higher_order_elements = false;
@@ -731,17 +750,21 @@ namespace ifem
                                                ComponentMask(dim + 1, true),
                                                constant_modes);
               data.constant_modes = constant_modes;
-              amg.initialize(system_matrix, data);
-              gmres.solve(system_matrix, update, rhs, amg);
+              amg->initialize(system_matrix, data);
+              preconditioner = std::move(amg);
             }
           else
             {
-              TrilinosWrappers::PreconditionILU ilu;
+              auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
               TrilinosWrappers::PreconditionILU::AdditionalData
                 data(params.ilu_fill, 1e-12, 1.0, 0);
-              ilu.initialize(system_matrix, data);
-              gmres.solve(system_matrix, update, rhs, ilu);
+              ilu->initialize(system_matrix, data);
+              preconditioner = std::move(ilu);
             }
+        }
+      try
+        {
+          gmres.solve(system_matrix, update, rhs, *preconditioner);
         }
       catch (const SolverControl::NoConvergence &)
         {
@@ -767,7 +790,21 @@ namespace ifem
       constraints.distribute(present);
       solution = present;
 
-      assemble(solution, true);
+      // With `Jacobian reuse`, the last Jacobian (and its factorization)
+      // is kept while Newton contracts fast enough; it must have been
+      // assembled with the present BDF coefficients and mesh.
+      const bool                  reuse   = params.jacobian_reuse > 0.;
+      const std::array<double, 4> bdf_now = {{bdf[0], bdf[1], bdf[2], bdf_dt}};
+      bool need_jacobian = !reuse || !jacobian_valid || jacobian_bdf != bdf_now;
+      assemble(solution, need_jacobian);
+      bool fresh = need_jacobian;
+      if (need_jacobian)
+        {
+          jacobian_valid = true;
+          jacobian_bdf   = bdf_now;
+        }
+      // (A rejected old Jacobian below leaves the state, and so `solution`,
+      // unchanged; the loop then assembles a new one there.)
       double residual       = system_rhs.l2_norm();
       info.initial_residual = residual;
       const double tolerance
@@ -789,10 +826,16 @@ namespace ifem
                     "data, or more Nonlinear solver/Max iterations.";
               throw SolverFailure(os.str());
             }
-          if (info.newton_iterations > 0)
-            assemble(solution, true);
-          info.linear_iterations += solve_linear(update, system_rhs);
+          if (info.newton_iterations > 0 && need_jacobian)
+            {
+              assemble(solution, true);
+              fresh          = true;
+              jacobian_valid = true;
+            }
+          info.linear_iterations += solve_linear(update, system_rhs, fresh);
           zero_constraints.distribute(update);
+          const bool fresh_jacobian = fresh;
+          fresh                     = false;
 
           double alpha        = 1.;
           double new_residual = 0;
@@ -808,10 +851,26 @@ namespace ifem
                 break;
               alpha *= 0.5;
             }
+          ++info.newton_iterations;
+          if (reuse)
+            {
+              // An old Jacobian that does not give a descent is replaced
+              // before the step is taken.
+              if (!fresh_jacobian && !(new_residual < residual))
+                {
+                  need_jacobian = true;
+                  if (params.verbose)
+                    pcout << "    Newton " << info.newton_iterations
+                          << ": old Jacobian rejected (residual "
+                          << new_residual << ")" << std::endl;
+                  continue;
+                }
+              need_jacobian
+                = alpha < 1. || new_residual > params.jacobian_reuse * residual;
+            }
           present  = trial;
           solution = present;
           residual = new_residual;
-          ++info.newton_iterations;
           if (params.verbose)
             pcout << "    Newton " << info.newton_iterations << ": residual "
                   << residual << ", step " << alpha << std::endl;
@@ -1093,6 +1152,8 @@ namespace ifem
     {
       if (m.size() == 0 || m.linfty_norm() == 0.)
         {
+          if (has_extra_mass)
+            jacobian_valid = false;
           has_extra_mass = false;
           extra_mass.clear();
           return;
@@ -1112,6 +1173,8 @@ namespace ifem
           }
       extra_mass.compress(VectorOperation::insert);
       has_extra_mass = extra_mass.linfty_norm() != 0.;
+      // The Jacobian contains the extra mass.
+      jacobian_valid = false;
     }
 
     template <int dim>

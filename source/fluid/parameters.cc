@@ -163,6 +163,16 @@ namespace ifem
                         Patterns::Bool(),
                         "Backtracking (halving) line search on the residual "
                         "norm.");
+      prm.declare_entry(
+        "Jacobian reuse",
+        "0",
+        Patterns::Double(0., 1.),
+        "0: a new Jacobian in every Newton iteration. r in (0, 1): keep the "
+        "Jacobian, with its factorization or preconditioner, over Newton "
+        "iterations and time steps as long as every iteration reduces the "
+        "residual at least by the factor r (and the step needs no line "
+        "search); a new one when not, when the BDF coefficients change, or "
+        "after a mesh change.");
       prm.leave_subsection();
 
       prm.enter_subsection("Linear solver");
@@ -374,6 +384,9 @@ namespace ifem
       newton_relative_tolerance = prm.get_double("Relative tolerance");
       newton_max_iterations     = prm.get_integer("Max iterations");
       line_search               = prm.get_bool("Line search");
+      jacobian_reuse            = prm.get_double("Jacobian reuse");
+      if (jacobian_reuse >= 1.)
+        throw InputError("Nonlinear solver/Jacobian reuse must be below 1");
       prm.leave_subsection();
 
       prm.enter_subsection("Linear solver");

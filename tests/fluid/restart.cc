@@ -52,7 +52,11 @@ run(const std::string                                      &prm_file,
     = {{"Mesh/Global refinements", "1"},
        {"Mesh/Local refinement boxes", "0.1,0.1 : 0.4,0.3 : 1"},
        {"Time stepping/Time step", "0.02"},
-       {"Output/Write fields", "false"}};
+       {"Output/Write fields", "false"},
+       // A kept Jacobian is not part of the checkpoint (a restart starts
+       // with a new one, which changes the Newton iterates below the
+       // tolerance), so bit-for-bit needs a new Jacobian every iteration.
+       {"Nonlinear solver/Jacobian reuse", "0"}};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   ParameterHandler prm;
   ifem::declare_top_level_parameters(prm);

@@ -23,6 +23,9 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -307,9 +310,13 @@ namespace ifem
       /** Newton on the current step; returns its statistics or throws. */
       SolveInfo
       newton(const std::string &what);
+      /** Solves system_matrix update = rhs; with @p new_matrix the
+          factorization or preconditioner is rebuilt, otherwise the last
+          one is used again. */
       unsigned int
       solve_linear(TrilinosWrappers::MPI::Vector       &update,
-                   const TrilinosWrappers::MPI::Vector &rhs);
+                   const TrilinosWrappers::MPI::Vector &rhs,
+                   const bool                           new_matrix = true);
 
       MPI_Comm                                  comm;
       NavierStokesParameters                    params;
@@ -329,15 +336,23 @@ namespace ifem
         periodic_dof_faces;
 
       TrilinosWrappers::SparseMatrix system_matrix;
-      TrilinosWrappers::MPI::Vector  system_rhs;
-      TrilinosWrappers::MPI::Vector  solution;       // ghosted
-      TrilinosWrappers::MPI::Vector  old_solution;   // ghosted, u^n
-      TrilinosWrappers::MPI::Vector  older_solution; // ghosted, u^{n-1}
-      TrilinosWrappers::MPI::Vector  time_derivative;
-      TrilinosWrappers::MPI::Vector  external_force; // owned, condensed
-      bool                           has_external_force = false;
-      TrilinosWrappers::MPI::Vector  extra_mass; // owned, velocity entries
-      bool                           has_extra_mass = false;
+      /** Kept for `Nonlinear solver/Jacobian reuse`: the factorization or
+          the preconditioner of system_matrix, and the BDF coefficients
+          it was assembled with. */
+      std::unique_ptr<SolverControl>                      direct_control;
+      std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
+      std::unique_ptr<TrilinosWrappers::PreconditionBase> preconditioner;
+      bool                          jacobian_valid = false;
+      std::array<double, 4>         jacobian_bdf   = {{0., 0., 0., 0.}};
+      TrilinosWrappers::MPI::Vector system_rhs;
+      TrilinosWrappers::MPI::Vector solution;       // ghosted
+      TrilinosWrappers::MPI::Vector old_solution;   // ghosted, u^n
+      TrilinosWrappers::MPI::Vector older_solution; // ghosted, u^{n-1}
+      TrilinosWrappers::MPI::Vector time_derivative;
+      TrilinosWrappers::MPI::Vector external_force; // owned, condensed
+      bool                          has_external_force = false;
+      TrilinosWrappers::MPI::Vector extra_mass; // owned, velocity entries
+      bool                          has_extra_mass = false;
 
       std::vector<std::unique_ptr<Function<dim>>> boundary_functions;
       std::shared_ptr<Function<dim>>              body_force;

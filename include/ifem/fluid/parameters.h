@@ -121,6 +121,11 @@ namespace ifem
       double       newton_relative_tolerance = 0.;
       unsigned int newton_max_iterations     = 20;
       bool         line_search               = true;
+      /** `Nonlinear solver/Jacobian reuse`: 0 assembles the Jacobian in
+          every Newton iteration; r in (0, 1) keeps it (and its
+          factorization or preconditioner) over iterations and time steps
+          while each iteration reduces the residual by at least r. */
+      double jacobian_reuse = 0.;
 
       /** `Linear solver` */
       enum class LinearSolver
