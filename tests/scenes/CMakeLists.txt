@@ -1,0 +1,22 @@
+## Tests of the FSI scenes (prm/settling_disc.prm, prm/valve_pulsatile.prm,
+## prm/turek_hron_fsi*.prm); doc/fsi_scenes.md has the full runs.
+
+# Settling disc: the body-fitted reference in the disc's frame (level 3,
+# ~5 s) is within 1 % of Faxen's wall-corrected Stokes drag ...
+ifem_add_test(NAME scenes_settling_frame SOURCE settling_disc.cc
+  COMPONENTS fsi
+  ARGS frame ${CMAKE_SOURCE_DIR}/prm/settling_disc_frame.prm 0.01)
+# ... and the IFEM disc, on a coarse mesh (8 fluid cells per diameter,
+# dt 0.005, to t = 0.2), settles at Faxen's terminal velocity within 25 %
+# (it is 18 % slow there: the kernel's smearing widens the disc; 10 % with
+# 16 cells per diameter, doc/fsi_scenes.md) ...
+ifem_add_test(NAME scenes_settling_disc SOURCE settling_disc.cc
+  COMPONENTS fsi
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.25
+    --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 1"
+    --set "disc/Mesh/Global refinements=2"
+    --set "Time stepping/Time step=0.005")
+# ... and within 12 % with 16 cells per diameter (the scene's mesh).
+ifem_add_test(NAME scenes_settling_disc_fine SOURCE settling_disc.cc
+  COMPONENTS fsi LABELS benchmark
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.12)
