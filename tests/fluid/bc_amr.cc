@@ -22,6 +22,13 @@
 //      refined part and overall) and the error of the flux against 2/3 U H
 //      must lie between those of the coarse mesh and of the mesh refined
 //      everywhere.
+//   3. Periodic Poiseuille flow (body force, no-slip walls), the half x < 1
+//      refined, so that fine cells at x = 0 face coarse ones at x = 2
+//      across the periodic boundary: (a)-(c), all constraints (periodicity
+//      included) hold, and the re-solved L2 error converges at order >= 1.7
+//      between level 3 and level 4 meshes refined the same way.
+// After each refinement all constraints (hanging nodes, periodicity,
+// Dirichlet) must hold for the new solution.
 // Run on 1 and 2 ranks (p4est repartitions after the refinement, so the
 // old vertex values are gathered on every rank).
 #include <ifem/fluid/navier_stokes.h>
@@ -254,6 +261,18 @@ namespace
                     << ", hanging node constraints hold: "
                     << (defect / scale < 1e-13 ? "yes" : "no") << std::endl;
       }
+    // All constraints of the new mesh (hanging nodes, periodicity, the
+    // Dirichlet data) hold for the new solution.
+    TrilinosWrappers::MPI::Vector u(ns.locally_owned_dofs(), MPI_COMM_WORLD);
+    u                                         = ns.get_solution();
+    TrilinosWrappers::MPI::Vector distributed = u;
+    ns.get_constraints().distribute(distributed);
+    distributed -= u;
+    const double defect = distributed.linfty_norm() / u.linfty_norm();
+    ifem_tests::check_close(name + ": all constraints hold for u",
+                            defect,
+                            0.,
+                            1e-13);
   }
 
   // Max nodal error of u_h, p_h and du/dt against u = (t y, 0), p = 0.
@@ -328,6 +347,89 @@ namespace
                    "exact to 1e-10: "
                 << (e < 1e-10 ? "yes" : "no") << std::endl;
     ifem_tests::check_close(name + ": exact after refinement", e, 0., 1e-10);
+  }
+
+  // Periodic Poiseuille flow driven by a body force (nodally exact on a
+  // uniform mesh, bc_periodic.cc), refined for x < 1: the cells at the
+  // periodic boundary x = 0 are then finer than their partners at x = 2.
+  void
+  periodic_poiseuille()
+  {
+    if (root())
+      std::cout << "Periodic Poiseuille (2d), x < 1 refined: refined and "
+                   "coarse cells meet across the periodic boundary"
+                << std::endl;
+    const double mu   = 0.1;
+    const auto   make = [&](const unsigned int level) {
+      NavierStokesParameters params;
+      params.density                 = 1.;
+      params.viscosity               = mu;
+      params.mesh.grid_generator     = "subdivided_hyper_rectangle";
+      params.mesh.grid_arguments     = "2,1 : 0,0 : 2,1 : true";
+      params.mesh.global_refinements = level;
+      BoundaryCondition periodic     = make_bc(T::periodic, {0});
+      periodic.periodic_id           = 1;
+      params.boundary_conditions     = {periodic, make_bc(T::noslip, {2, 3})};
+      params.body_force              = "1; 0";
+      params.pressure_point          = {1., 0.};
+      params.linear_solver    = NavierStokesParameters::LinearSolver::direct;
+      params.newton_tolerance = 1e-12;
+      auto ns = std::make_unique<NavierStokes<2>>(MPI_COMM_WORLD, params);
+      ns->make_mesh();
+      ns->setup();
+      ns->solve_steady();
+      return ns;
+    };
+    const FunctionFromFunctionObjects<2> exact(
+      {[&](const Point<2> &x) { return x[1] * (1. - x[1]) / (2. * mu); },
+       [](const Point<2> &) { return 0.; },
+       [](const Point<2> &) { return 0.; }});
+    const ComponentSelectFunction<2> velocity(std::make_pair(0u, 2u), 3);
+    const auto                       error = [&](const NavierStokes<2> &ns) {
+      Vector<double> cellwise(ns.get_triangulation().n_active_cells());
+      VectorTools::integrate_difference(ns.get_mapping(),
+                                        ns.get_dof_handler(),
+                                        ns.get_solution(),
+                                        exact,
+                                        cellwise,
+                                        QGauss<2>(4),
+                                        VectorTools::L2_norm,
+                                        &velocity);
+      return VectorTools::compute_global_error(ns.get_triangulation(),
+                                               cellwise,
+                                               VectorTools::L2_norm);
+    };
+    auto         ns = make(3);
+    const double e0 = error(*ns);
+    refine_and_check(*ns, -1., 1., "Periodic Poiseuille");
+    const SolveInfo info = ns->solve_steady();
+    ifem_tests::check("periodic Poiseuille: Newton converged on the refined "
+                      "mesh",
+                      info.final_residual <= 1e-12);
+    const double e1 = error(*ns);
+    // The same mesh once more refined everywhere (level 4, x < 1 refined
+    // once more).
+    auto finer = make(4);
+    for (const auto &cell : finer->get_triangulation().active_cell_iterators())
+      if (cell->is_locally_owned() && cell->center()[0] < 1.)
+        cell->set_refine_flag();
+    finer->refine_flagged_cells();
+    finer->solve_steady();
+    const double e2    = error(*finer);
+    const double order = std::log2(e1 / e2);
+    if (root())
+      std::cout << std::scientific << std::setprecision(2)
+                << "  L2 error: uniform level 3 " << e0
+                << ", level 3 + (x < 1) " << e1 << ", level 4 + (x < 1) " << e2
+                << ", order " << std::fixed << order << std::endl;
+    // The uniform mesh is nodally exact, the locally refined one is not:
+    // where tau jumps, the PSPG term of r_M = -f (the missing -mu Lap u_h)
+    // no longer integrates to zero, so e1 is about e0 rather than smaller.
+    // On the locally refined meshes the error converges (order 1.85 from
+    // level 3 to 4).
+    ifem_tests::check("periodic Poiseuille: order >= 1.7 on the locally "
+                      "refined meshes",
+                      order >= 1.7);
   }
 
   void
@@ -443,5 +545,6 @@ main(int argc, char **argv)
   ramped_couette<2>();
   ramped_couette<3>();
   steady_poiseuille();
+  periodic_poiseuille();
   return ifem_tests::exit_code();
 }
