@@ -6,6 +6,8 @@
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/manifold_lib.h>
 
 #include <fstream>
 #include <sstream>
@@ -100,11 +102,104 @@ namespace ifem
       }
   }
 
+  void
+  dfg_3d_channel(Triangulation<3>  &tria,
+                 const double       shell_region_width,
+                 const unsigned int n_shells,
+                 const double       skewness)
+  {
+    // deal.II's 2d DFG channel [0, 2.2] x [0, 0.41] with the cylinder at
+    // (0.2, 0.2), moved by 0.3 in x, and an inlet block [0, 0.3] x [0, 0.41]
+    // whose vertices on x = 0.3 are those of the channel, merged: the
+    // benchmark's 2.5 long channel with the cylinder axis at x = 0.5.
+    Triangulation<2> channel;
+    GridGenerator::channel_with_cylinder(channel,
+                                         shell_region_width,
+                                         n_shells,
+                                         skewness,
+                                         false);
+    GridTools::shift(Point<2>(0.3, 0.), channel);
+    std::vector<double> ys;
+    for (const auto &v : channel.get_vertices())
+      if (std::abs(v[0] - 0.3) < 1e-12)
+        ys.push_back(v[1]);
+    std::sort(ys.begin(), ys.end());
+    std::vector<std::vector<double>> steps(2);
+    steps[0] = {0.15, 0.15};
+    for (unsigned int i = 1; i < ys.size(); ++i)
+      steps[1].push_back(ys[i] - ys[i - 1]);
+    Triangulation<2> inlet;
+    GridGenerator::subdivided_hyper_rectangle(inlet,
+                                              steps,
+                                              Point<2>(0., 0.),
+                                              Point<2>(0.3, 0.41));
+    Triangulation<2> merged;
+    GridGenerator::merge_triangulations(inlet, channel, merged, 1e-12, true);
+
+    // Four cell layers over the height 0.41, as deal.II's 3d channel; the
+    // cell and face manifold ids (0: the cylinder, 1: the transfinite
+    // interpolation around it) come along.
+    GridGenerator::extrude_triangulation(merged, 5, 0.41, tria, true);
+    Tensor<1, 3> axis;
+    axis[2] = 1.;
+    tria.set_manifold(0, CylindricalManifold<3>(axis, Point<3>(0.5, 0.2, 0.)));
+    TransfiniteInterpolationManifold<3> tfi;
+    tfi.initialize(tria);
+    tria.set_manifold(1, tfi);
+
+    // Boundary ids as channel_with_cylinder's colorize: 0 inflow (x = 0),
+    // 1 outflow (x = 2.5), 2 cylinder, 3 walls (y and z = 0, 0.41).
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const Point<3> c = face->center();
+            if (c[0] < 1e-10)
+              face->set_boundary_id(0);
+            else if (c[0] > 2.5 - 1e-10)
+              face->set_boundary_id(1);
+            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10 || c[2] < 1e-10 ||
+                     c[2] > 0.41 - 1e-10)
+              face->set_boundary_id(3);
+            else if (std::hypot(c[0] - 0.5, c[1] - 0.2) < 0.06)
+              face->set_boundary_id(2);
+            else
+              face->set_boundary_id(3);
+          }
+  }
+
   template <int dim>
   void
   create_mesh(Triangulation<dim> &tria, const MeshParameters &params)
   {
-    if (params.grid_generator == "file")
+    if (params.grid_generator == "dfg_3d_channel")
+      {
+        if constexpr (dim != 3)
+          throw InputError("Mesh/Grid generator = dfg_3d_channel is a 3d "
+                           "mesh; this is a "
+                           + std::to_string(dim) + "d problem");
+        else
+          {
+            std::vector<double> a = {0.03, 2., 2.};
+            if (!params.grid_arguments.empty())
+              try
+                {
+                  a = Utilities::string_to_double(
+                    Utilities::split_string_list(params.grid_arguments, ':'));
+                  if (a.size() != 3 || a[0] <= 0 || a[1] < 1 || a[2] <= 0)
+                    throw std::invalid_argument("");
+                }
+              catch (const std::exception &)
+                {
+                  throw InputError(
+                    "Mesh/Grid arguments = '" + params.grid_arguments
+                    + "': dfg_3d_channel takes 'shell region width : number "
+                      "of shells : skewness' (e.g. 0.03 : 2 : 2.0)");
+                }
+            dfg_3d_channel(tria, a[0], static_cast<unsigned int>(a[1]), a[2]);
+          }
+      }
+    else if (params.grid_generator == "file")
       {
         GridIn<dim> grid_in(tria);
         try

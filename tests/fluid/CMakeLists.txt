@@ -63,6 +63,8 @@ ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid M
 # hanging nodes, 1 and 2 ranks.
 ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)
 ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)
+# The DFG 3D channel generator (Grid generator = dfg_3d_channel).
+ifem_add_test(NAME fluid_dfg_3d_mesh SOURCE dfg_3d_mesh.cc COMPONENTS base)
 # boundary-condition tests (doc/fluid.md, "Boundary conditions: how they
 # are verified"): slip, periodic, traction/pressure, do-nothing, AMR.
 ifem_add_test(NAME fluid_bc_slip SOURCE bc_slip.cc COMPONENTS base fluid)

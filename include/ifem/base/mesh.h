@@ -20,7 +20,8 @@ namespace ifem
 
   /**
    * The entries of a `Mesh` subsection:
-   * - `Grid generator`: a GridGenerator function name (as
+   * - `Grid generator`: `dfg_3d_channel` (3d only, dfg_3d_channel()), or
+   *   a GridGenerator function name (as
    *   GridGenerator::generate_from_name_and_arguments() knows them, e.g.
    *   `hyper_rectangle`, `subdivided_hyper_rectangle`, `channel_with_cylinder`)
    *   or `file` to read `Mesh file`;
@@ -73,6 +74,24 @@ namespace ifem
   template <int dim>
   void
   create_mesh(Triangulation<dim> &tria, const MeshParameters &params);
+
+  /**
+   * The DFG 3D benchmark channel (Schaefer & Turek 1996, 3D-1Z/2Z/3Z): the
+   * box [0, 2.5] x [0, 0.41] x [0, 0.41] around a cylinder of diameter 0.1
+   * along z with its axis through (0.5, 0.2). deal.II's 2d
+   * channel_with_cylinder (arguments @p shell_region_width, @p n_shells,
+   * @p skewness as there) moved by 0.3 in x, merged with an inlet block
+   * [0, 0.3] x [0, 0.41] and extruded to 4 layers in z; manifold 0 is the
+   * cylinder (CylindricalManifold), 1 the transfinite interpolation around
+   * it. Boundary ids: 0 inflow x = 0, 1 outflow x = 2.5, 2 cylinder, 3 the
+   * four walls. `Grid generator = dfg_3d_channel`, `Grid arguments =
+   * 0.03 : 2 : 2.0` (the defaults if empty).
+   */
+  void
+  dfg_3d_channel(Triangulation<3>  &tria,
+                 const double       shell_region_width = 0.03,
+                 const unsigned int n_shells           = 2,
+                 const double       skewness           = 2.0);
 
   /** The folder of @p filename ("" if it has none), with a trailing '/'. */
   std::string
