@@ -74,3 +74,14 @@ ifem_add_test(NAME fluid_bc_periodic SOURCE bc_periodic.cc COMPONENTS base fluid
 ifem_add_test(NAME fluid_bc_pressure SOURCE bc_pressure.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_bc_amr SOURCE bc_amr.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_bc_amr SOURCE bc_amr.cc COMPONENTS base fluid MPI 2)
+# The same through build/ifem and the .prm entries: line probes through
+# vertices against the exact nodal values (the .output files are analytic).
+ifem_add_prm_test(NAME fluid_bc_periodic_channel PRM ${CMAKE_CURRENT_SOURCE_DIR}/bc_periodic_channel.prm
+  RESULT output-bc-periodic/vertical.csv EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/bc_periodic_channel.output
+  NUMDIFF_REL 1e-12 NUMDIFF_ABS 1e-10)
+ifem_add_prm_test(NAME fluid_bc_periodic_channel.mpirun2 PRM ${CMAKE_CURRENT_SOURCE_DIR}/bc_periodic_channel.prm MPI 2
+  RESULT output-bc-periodic/vertical.csv EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/bc_periodic_channel.output
+  NUMDIFF_REL 1e-12 NUMDIFF_ABS 1e-10)
+ifem_add_prm_test(NAME fluid_bc_slip_channel PRM ${CMAKE_CURRENT_SOURCE_DIR}/bc_slip_channel.prm
+  RESULT output-bc-slip/vertical.csv EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/bc_slip_channel.output
+  NUMDIFF_REL 1e-12 NUMDIFF_ABS 1e-10)
