@@ -30,7 +30,8 @@
 //      Started from the exact field, one period with BDF2; the largest flux
 //      error over the period must fall at order >= 1.5 as h and dt halve,
 //      and at the finest level be well below the gap between the Womersley
-//      and the quasi-steady flux G(t) H^3/(12 mu).
+//      and the quasi-steady flux G(t) H^3/(12 mu). The time-periodic
+//      traction (P(t), 0) at the inlet gives the same flux history to 1e-10.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/function.h>
@@ -321,33 +322,59 @@ namespace
                 << ", max|Q - Q_quasi-steady|/max|Q| = " << gap / q_max
                 << "\nny  steps  max_t|Q_h - Q|/max|Q|  order\n";
     double last = 0;
+    // The flux after each of the steps of one period, with the inlet as a
+    // pressure or as the traction (P(t), 0) (the same condition: sigma n =
+    // -P n with n = (-1, 0)).
+    const auto run = [&](const unsigned int ny, const bool traction) {
+      const unsigned int     n_steps = 5 * ny / 2;
+      NavierStokesParameters params  = channel<2>(0, w.mu);
+      params.mesh.grid_arguments
+        = "4," + std::to_string(ny) + " : 0,0 : 2,1 : true";
+      params.boundary_conditions
+        = {traction ? make_bc(T::traction, {0}, "2 + 2*sin(2*pi*t); 0")
+                    : make_bc(T::pressure, {0}, "", "2 + 2*sin(2*pi*t)"),
+           make_bc(T::pressure, {1}, "", "0"),
+           make_bc(T::noslip, {2, 3})};
+      params.time.scheme               = ifem::TimeStepping::Scheme::bdf2;
+      params.time.dt                   = 1. / n_steps;
+      params.time.end_time             = 1.;
+      params.newton_relative_tolerance = 1e-10;
+      NavierStokes<2> ns(MPI_COMM_WORLD, params);
+      ns.make_mesh();
+      ns.setup();
+      const FunctionFromFunctionObjects<2> initial(
+        {[&](const Point<2> &x) { return w.u(x[1], 0.); },
+         [](const Point<2> &) { return 0.; },
+         [&](const Point<2> &x) { return w.P0 * (1. - x[0] / L); }});
+      ns.set_initial_condition(initial);
+      std::vector<std::pair<double, double>> history;
+      for (unsigned int step = 0; step < n_steps; ++step)
+        {
+          ns.advance();
+          history.emplace_back(ns.time(), flux(ns));
+        }
+      return history;
+    };
     for (unsigned int ny = 8; ny <= 32; ny *= 2)
       {
-        const unsigned int     n_steps = 5 * ny / 2;
-        NavierStokesParameters params  = channel<2>(0, w.mu);
-        params.mesh.grid_arguments
-          = "4," + std::to_string(ny) + " : 0,0 : 2,1 : true";
-        params.boundary_conditions
-          = {make_bc(T::pressure, {0}, "", "2 + 2*sin(2*pi*t)"),
-             make_bc(T::pressure, {1}, "", "0"),
-             make_bc(T::noslip, {2, 3})};
-        params.time.scheme               = ifem::TimeStepping::Scheme::bdf2;
-        params.time.dt                   = 1. / n_steps;
-        params.time.end_time             = 1.;
-        params.newton_relative_tolerance = 1e-10;
-        NavierStokes<2> ns(MPI_COMM_WORLD, params);
-        ns.make_mesh();
-        ns.setup();
-        const FunctionFromFunctionObjects<2> initial(
-          {[&](const Point<2> &x) { return w.u(x[1], 0.); },
-           [](const Point<2> &) { return 0.; },
-           [&](const Point<2> &x) { return w.P0 * (1. - x[0] / L); }});
-        ns.set_initial_condition(initial);
-        double error = 0;
-        for (unsigned int step = 0; step < n_steps; ++step)
+        const unsigned int n_steps = 5 * ny / 2;
+        const auto         history = run(ny, false);
+        double             error   = 0;
+        for (const auto &[t, q] : history)
+          error = std::max(error, std::abs(q - w.flux(t)));
+        if (ny == 8)
           {
-            ns.advance();
-            error = std::max(error, std::abs(flux(ns) - w.flux(ns.time())));
+            const auto with_traction = run(ny, true);
+            double     diff          = 0;
+            for (unsigned int i = 0; i < history.size(); ++i)
+              diff = std::max(diff,
+                              std::abs(history[i].second
+                                       - with_traction[i].second));
+            ifem_tests::check_close(
+              "Womersley: traction inlet = pressure inlet",
+              diff / q_max,
+              0.,
+              1e-10);
           }
         error /= q_max;
         const double order = last > 0 ? std::log2(last / error) : 0.;
