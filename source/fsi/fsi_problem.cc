@@ -113,6 +113,17 @@ namespace ifem
       }
     } // namespace
 
+    namespace
+    {
+      std::string
+      scheme_name(const CouplingScheme scheme)
+      {
+        return scheme == CouplingScheme::explicit_step ? "explicit"
+               : scheme == CouplingScheme::subiterated ? "subiterated"
+                                                       : "semi-implicit";
+      }
+    } // namespace
+
     CouplingScheme
     coupling_scheme_from_name(const std::string &name)
     {
@@ -120,8 +131,11 @@ namespace ifem
         return CouplingScheme::explicit_step;
       if (name == "subiterated")
         return CouplingScheme::subiterated;
+      if (name == "semi-implicit")
+        return CouplingScheme::semi_implicit;
       throw InputError("FSI/Coupling scheme: '" + name
-                       + "' is not known (explicit | subiterated)");
+                       + "' is not known (explicit | subiterated | "
+                         "semi-implicit)");
     }
 
     /** Everything the driver keeps per solid. */
@@ -144,6 +158,25 @@ namespace ifem
       std::vector<std::unique_ptr<physics::ForceTerm<dim>>> terms;
       double                                                rho      = 1;
       double                                                volume_0 = 0;
+      /** Whether any node component is held by a Dirichlet boundary. */
+      bool has_fixed = false;
+      /**
+       * The FSI force on the held components of the last force evaluation:
+       * the reaction of the support. It is not spread: the support (e.g.
+       * the cylinder a flag is clamped to) takes it, not the fluid.
+       */
+      Tensor<1, dim> support_force;
+      /** int v_s dOmega_0 at the last statistics row (for d/dt of it). */
+      Tensor<1, dim> velocity_integral;
+      /**
+       * semi-implicit: the lumped excess mass (rho_s - rho_f) int N_a
+       * dOmega_0 per node (zero on nodes held in every component), its
+       * spread image, and the inertia force -sum_J m_J (du/dt)_J it put
+       * on the fluid in the last step.
+       */
+      std::vector<double>           lumped_mass;
+      TrilinosWrappers::MPI::Vector spread_mass;
+      Tensor<1, dim>                implicit_inertia;
       /** Power of the last step: sum f.v_s and F.v. */
       double power_solid = 0, power_fluid = 0;
     };
@@ -167,11 +200,16 @@ namespace ifem
                         "entries (as for Problem type = solid).");
       prm.declare_entry("Coupling scheme",
                         "explicit",
-                        Patterns::Selection("explicit|subiterated"),
+                        Patterns::Selection(
+                          "explicit|subiterated|semi-implicit"),
                         "explicit: the semi-explicit IFEM step of the "
                         "paper (Section 2.2); subiterated: the step "
                         "repeated with the force at the new configuration "
-                        "and Aitken relaxation of the solid velocity.");
+                        "and Aitken relaxation of the solid velocity; "
+                        "semi-implicit: the explicit step with the solid's "
+                        "excess mass (rho_s - rho_f) spread to the fluid "
+                        "nodes and carried by the fluid's mass term (no "
+                        "lagged inertia force).");
       prm.declare_entry("Position update",
                         "euler",
                         Patterns::Selection("euler|heun"),
@@ -180,6 +218,15 @@ namespace ifem
                         "and at that Euler predictor (heun, second order in "
                         "the kinematics: far smaller area drift of a "
                         "rotating solid).");
+      prm.declare_entry("Force solids",
+                        "",
+                        Patterns::Anything(),
+                        "Names (of Solids) whose hydrodynamic force is added "
+                        "to the columns drag, lift (lift_z), cD, cL (cL_z) "
+                        "of Monitors/Force boundary ids: the force on a body "
+                        "made of those boundaries and these solids (a flag "
+                        "clamped to a cylinder). Needs Monitors/Force "
+                        "boundary ids.");
       prm.declare_entry("Gravity",
                         "0, 0, 0",
                         Patterns::List(Patterns::Double(), 2, 3),
@@ -241,9 +288,10 @@ namespace ifem
       monitors->parse_parameters(prm);
 
       prm.enter_subsection("FSI");
-      const auto names = split_names(prm.get("Solids"));
-      scheme           = coupling_scheme_from_name(prm.get("Coupling scheme"));
-      heun_update      = prm.get("Position update") == "heun";
+      const auto names       = split_names(prm.get("Solids"));
+      const auto force_names = split_names(prm.get("Force solids"));
+      scheme      = coupling_scheme_from_name(prm.get("Coupling scheme"));
+      heun_update = prm.get("Position update") == "heun";
       {
         const auto g = Utilities::string_to_double(
           Utilities::split_string_list(prm.get("Gravity"), ','));
@@ -353,7 +401,10 @@ namespace ifem
                                 && fe.has_support_on_face(i, f))
                               for (unsigned int d = 0; d < dim; ++d)
                                 if (clamp.second[d])
-                                  s->fixed[node_of_x_dof[cd[i]]][d] = true;
+                                  {
+                                    s->fixed[node_of_x_dof[cd[i]]][d] = true;
+                                    s->has_fixed                      = true;
+                                  }
                         }
             }
           catch (const InputError &e)
@@ -364,6 +415,33 @@ namespace ifem
           s->qpoints
             = std::make_unique<coupling::Transfer<dim>>(prm); // same kernel
           solids.push_back(std::move(s));
+        }
+      for (const auto &name : force_names)
+        {
+          unsigned int i = 0;
+          while (i < solids.size() && solids[i]->name != name)
+            ++i;
+          if (i == solids.size())
+            throw InputError("FSI/Force solids: '" + name
+                             + "' is not one of FSI/Solids");
+          if (std::find(force_solids.begin(), force_solids.end(), i)
+              != force_solids.end())
+            throw InputError("FSI/Force solids: '" + name + "' is named twice");
+          force_solids.push_back(i);
+        }
+      if (!force_solids.empty())
+        {
+          if (monitors->get_force_boundary_ids().empty())
+            throw InputError("FSI/Force solids needs Monitors/Force boundary "
+                             "ids (the drag and lift columns it adds to)");
+          // the monitors' coefficient scale 2 / (rho U^2 A), as they read it
+          prm.enter_subsection("Monitors");
+          const double U    = prm.get_double("Reference velocity");
+          const auto   area = trim(prm.get("Reference area"));
+          const double A    = area.empty() ? prm.get_double("Reference length")
+                                           : Utilities::string_to_double(area);
+          prm.leave_subsection();
+          coefficient_scale = 2. / (fluid_params.density * U * U * A);
         }
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
     }
@@ -602,7 +680,20 @@ namespace ifem
                                                         acc,
                                                         grad_v,
                                                         extra);
-      return f.total;
+      // The force on a held component is the support's reaction (at a
+      // clamped end: the elastic stress that holds the flag to the
+      // cylinder). Spread, it would push the fluid next to the clamp with
+      // the load the support carries; it belongs to the support.
+      std::vector<Tensor<1, dim>> total = f.total;
+      s.support_force                   = Tensor<1, dim>();
+      for (unsigned int n = 0; n < total.size(); ++n)
+        for (unsigned int d = 0; d < dim; ++d)
+          if (s.fixed[n][d])
+            {
+              s.support_force[d] += total[n][d];
+              total[n][d] = 0.;
+            }
+      return total;
     }
 
     template <int dim>
@@ -616,6 +707,20 @@ namespace ifem
           s->spread.reinit(ns->locally_owned_dofs(), comm);
           s->nodes->spread(s->force, s->spread);
           total += s->spread;
+        }
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::spread_masses(TrilinosWrappers::MPI::Vector &total)
+    {
+      TimerOutput::Scope scope(timer, "coupling: spread mass");
+      total.reinit(ns->locally_owned_dofs(), comm);
+      for (auto &s : solids)
+        {
+          s->spread_mass.reinit(ns->locally_owned_dofs(), comm);
+          s->nodes->spread_scalar(s->lumped_mass, s->spread_mass);
+          total += s->spread_mass;
         }
     }
 
@@ -682,14 +787,16 @@ namespace ifem
     {
       std::ostringstream os;
       os << "fsi: step " << step_in_progress << " (from t = " << time_n
-         << ", dt = " << fluid_params.time.dt << ", Coupling scheme = "
-         << (scheme == CouplingScheme::explicit_step ? "explicit"
-                                                     : "subiterated")
-         << "): " << what << ". ";
+         << ", dt = " << fluid_params.time.dt
+         << ", Coupling scheme = " << scheme_name(scheme) << "): " << what
+         << ". ";
       if (scheme == CouplingScheme::explicit_step)
-        os << "Try FSI/Coupling scheme = subiterated (stable for large "
-              "density ratios and stiff solids), or a smaller Time "
+        os << "Try FSI/Coupling scheme = subiterated or semi-implicit "
+              "(stable for large density ratios), or a smaller Time "
               "stepping/Time step.";
+      else if (scheme == CouplingScheme::semi_implicit)
+        os << "Try FSI/Coupling scheme = subiterated (stiff solids), or a "
+              "smaller Time stepping/Time step.";
       else
         os << "Try a smaller Time stepping/Time step, a smaller FSI/Initial "
               "relaxation or more FSI/Max sub-iterations.";
@@ -803,6 +910,38 @@ namespace ifem
           // the fluid's
           s->solid->initialize_dynamics();
           s->volume_0 = s->solid->reference_volume();
+          if (scheme == CouplingScheme::semi_implicit)
+            {
+              // row sums of the consistent mass: int N_a dOmega_0
+              const auto            &dh   = s->solid->get_dof_handler();
+              const Quadrature<dim> &quad = s->solid->quadrature();
+              FEValues<dim>          fv(dh.get_fe(),
+                               quad,
+                               update_values | update_JxW_values);
+              Vector<double>         row_sum(dh.n_dofs());
+              std::vector<types::global_dof_index> cd(
+                dh.get_fe().n_dofs_per_cell());
+              for (const auto &cell : dh.active_cell_iterators())
+                {
+                  fv.reinit(cell);
+                  cell->get_dof_indices(cd);
+                  for (unsigned int i = 0; i < cd.size(); ++i)
+                    for (unsigned int q = 0; q < quad.size(); ++q)
+                      row_sum[cd[i]] += fv.shape_value(i, q) * fv.JxW(q);
+                }
+              const double drho = s->rho - ns->density();
+              s->lumped_mass.assign(s->node_dofs.size(), 0.);
+              for (unsigned int n = 0; n < s->node_dofs.size(); ++n)
+                {
+                  bool all_fixed = true;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    all_fixed = all_fixed && s->fixed[n][d];
+                  // a node held in every component does not move: its mass
+                  // is the support's
+                  if (!all_fixed)
+                    s->lumped_mass[n] = drho * row_sum[s->node_dofs[n][0]];
+                }
+            }
           if (!(min_jacobian(*s) > 0))
             throw InputError(s->name
                              + "/Solid/Initial displacement inverts "
@@ -845,9 +984,7 @@ namespace ifem
             std::cout << "solid '" << s->name << "' " << s->solid->n_nodes()
                       << " nodes; ";
           std::cout << Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
-                    << (scheme == CouplingScheme::explicit_step ? "explicit"
-                                                                : "subiterated")
-                    << " coupling" << std::endl;
+                    << scheme_name(scheme) << " coupling" << std::endl;
         }
       record_statistics(0, 0, 0, 0.);
       if (output.write_fields && output.interval > 0)
@@ -920,14 +1057,18 @@ namespace ifem
           }
       };
 
-      if (scheme == CouplingScheme::explicit_step)
+      if (scheme != CouplingScheme::subiterated)
         {
-          // Eq. 13a at x^n with a^n = (v^n - v^{n-1}) / dt, grad v^n
+          // Eq. 13a at x^n with a^n = (v^n - v^{n-1}) / dt, grad v^n;
+          // semi-implicit: without the inertia, which the fluid's mass term
+          // carries through the spread excess mass
+          const bool semi = scheme == CouplingScheme::semi_implicit;
           for (auto &s : solids)
             {
               std::vector<Tensor<1, dim>> acc(s->v.size());
-              for (unsigned int n = 0; n < acc.size(); ++n)
-                acc[n] = (s->v[n] - s->v_old[n]) / dt;
+              if (!semi)
+                for (unsigned int n = 0; n < acc.size(); ++n)
+                  acc[n] = (s->v[n] - s->v_old[n]) / dt;
               try
                 {
                   s->force = compute_fsi_force(*s, acc);
@@ -939,6 +1080,12 @@ namespace ifem
             }
           spread_forces(force); // Eq. 13b
           ns->set_external_force(force);
+          if (semi)
+            {
+              TrilinosWrappers::MPI::Vector mass;
+              spread_masses(mass);
+              ns->set_extra_mass(mass);
+            }
           try
             {
               TimerOutput::Scope     scope(timer, "fluid: solve (13c-d)");
@@ -949,6 +1096,20 @@ namespace ifem
           catch (const SolverFailure &e)
             {
               fail(e.what());
+            }
+          if (semi)
+            {
+              // the inertia force the extra mass put on the fluid,
+              // -sum_J m_J (du/dt)_J: for the statistics' force columns
+              const auto &dudt = ns->get_time_derivative();
+              for (auto &s : solids)
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    double sum = 0;
+                    for (const auto i : component_dofs[d])
+                      sum -= s->spread_mass[i] * dudt[i];
+                    s->implicit_inertia[d] = Utilities::MPI::sum(sum, comm);
+                  }
             }
           interpolate_velocities(v_new); // Eq. 13e, at x^n
           for (unsigned int i = 0; i < solids.size(); ++i)
@@ -1157,12 +1318,13 @@ namespace ifem
       const auto  momentum = total_momentum();
       for (unsigned int d = 0; d < dim; ++d)
         st.add_value(std::string("momentum_") + xyz[d], momentum[d]);
+      std::vector<Tensor<1, dim>> fluid_force(solids.size());
 
       for (const auto &sp : solids)
         {
-          const SolidData &s  = *sp;
-          const auto      &dh = s.solid->get_dof_handler();
-          Vector<double>   v(dh.n_dofs());
+          SolidData     &s  = *sp;
+          const auto    &dh = s.solid->get_dof_handler();
+          Vector<double> v(dh.n_dofs());
           for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
             for (unsigned int d = 0; d < dim; ++d)
               v[s.node_dofs[n][d]] = s.v[n][d];
@@ -1221,6 +1383,33 @@ namespace ifem
           for (unsigned int d = 0; d < dim; ++d)
             st.add_value(N + "_force_" + xyz[d], F_fluid[d]);
           st.add_value(N + "_force_balance", (F_fluid - f_solid).norm());
+          // The force of the (real) fluid on the solid. The fictitious fluid
+          // inside the solid obeys rho_f dv/dt = div sigma_f + f_FSI, so the
+          // fluid outside pushes on the solid with
+          //   rho_f d/dt int v dOmega - (the solid's force on the fluid),
+          // where the latter is the spread force on the free fluid DoFs.
+          // The spread force on Dirichlet DoFs is a force of the solid on
+          // the wall directly, not through the fluid; the force on held
+          // components is the support's (not spread at all).
+          const Tensor<1, dim> v_int = mean_v * V0;
+          if (ns->step_number() == 0)
+            s.velocity_integral = v_int;
+          const double dt = ns->step_number() > 0 ? fluid_params.time.dt : 1.;
+          // semi-implicit: the solid's force on the fluid includes the
+          // inertia the extra mass put into the fluid's mass term
+          const Tensor<1, dim> fluid_on_solid
+            = ns->density() / dt * (v_int - s.velocity_integral) - F_fluid
+              - (scheme == CouplingScheme::semi_implicit
+                     && ns->step_number() > 0
+                   ? s.implicit_inertia
+                   : Tensor<1, dim>());
+          s.velocity_integral              = v_int;
+          fluid_force[&sp - solids.data()] = fluid_on_solid;
+          for (unsigned int d = 0; d < dim; ++d)
+            st.add_value(N + "_fluid_force_" + xyz[d], fluid_on_solid[d]);
+          if (s.has_fixed)
+            for (unsigned int d = 0; d < dim; ++d)
+              st.add_value(N + "_support_force_" + xyz[d], s.support_force[d]);
           st.add_value(N + "_power", s.power_solid);
           st.add_value(N + "_power_mismatch",
                        std::abs(s.power_fluid - s.power_solid));
@@ -1231,6 +1420,29 @@ namespace ifem
               const Tensor<1, dim> u = s.solid->point_displacement(m.second);
               for (unsigned int d = 0; d < dim; ++d)
                 st.add_value(m.first + "_u" + xyz[d], u[d]);
+            }
+        }
+      if (!force_solids.empty())
+        {
+          // drag and lift of the body made of the force boundaries and the
+          // Force solids: the monitors' wall force plus the fluid's force on
+          // those solids (replacing the monitors' columns)
+          Tensor<1, dim> F
+            = monitors->compute_force(ns->get_mapping(),
+                                      ns->get_dof_handler(),
+                                      ns->get_solution(),
+                                      ns->step_number() > 0 ? &time_derivative
+                                                            : nullptr,
+                                      ns->density(),
+                                      ns->viscosity());
+          for (const unsigned int i : force_solids)
+            F += fluid_force[i];
+          const char *names[3]             = {"drag", "lift", "lift_z"};
+          const char *coefficient_names[3] = {"cD", "cL", "cL_z"};
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              st.add_value(names[d], F[d]);
+              st.add_value(coefficient_names[d], coefficient_scale * F[d]);
             }
         }
       st.end_row();

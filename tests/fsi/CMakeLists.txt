@@ -52,3 +52,19 @@ ifem_add_prm_test(NAME fsi_subiterated_edge
     --set "Time stepping/Time step=0.01" --set "Time stepping/End time=0.1"
     --set "FSI/Coupling scheme=subiterated" --set "FSI/Max sub-iterations=200"
     --set "FSI/Sub-iteration absolute tolerance=1e-6")
+# The semi-implicit coupling (the solid's excess mass in the fluid's mass
+# term) where the explicit step fails at once: rho_s = 10 rho_f and
+# rho_s = 100 rho_f, dt 0.01, to T = 0.5, one fluid solve per step: bounded
+# (no node faster than 2 = twice the lid).
+foreach(_rho 10 100)
+  ifem_add_prm_test(NAME fsi_semi_implicit_edge_rho${_rho}
+    PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+    ARGS ${_coarse} --set "disc/Solid/Density=${_rho}"
+      --set "Time stepping/Time step=0.01"
+      --set "FSI/Coupling scheme=semi-implicit")
+endforeach()
+# FSI/Force solids must name solids of FSI/Solids.
+ifem_add_prm_test(NAME fsi_bad_force_solids
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "FSI/Force solids=flag"
+  EXPECT_FAILURE "FSI/Force solids: 'flag' is not one of FSI/Solids")

@@ -16,7 +16,20 @@
 // (a) no external force, a pre-deformed disc (rho_s = 2 rho_f) relaxes:
 //     P stays zero while the fluid and the solid carry momentum.
 // (b) gravity on the disc: P grows as (rho_s - rho_f) V0 g t.
+// (c), (d) the same with `Coupling scheme = semi-implicit`: no inertia in
+// the spread force; the fluid's mass term carries the spread lumped mass
+// m_J = sum_a phi_J(x_a^n) m_a, m_a = (rho_s - rho_f) int N_a dOmega_0, so
+// summing the fluid equation gives
+//   rho_f int v^{n+1} + sum_J m_J v_J^{n+1}
+//     - rho_f int v^n - sum_J m_J v_J^n = dt ((rho_s - rho_f) V0 g - conv),
+// and sum_J m_J v_J = sum_a m_a v(x_a^n) (spreading is the transpose of
+// interpolation): with v^{n+1}(x^n) the new solid velocity, P^{n+1} :=
+// rho_f int v^{n+1} + (rho_s - rho_f) int v_s^{n+1} (the lumped and the
+// consistent integral of v_s agree) grows by the above plus the solid mass
+// moved from x^{n-1} to x^n, sum_a m_a (v^n(x_a^n) - v^n(x_a^{n-1})); the
+// test interpolates v^n at x^n itself with its own Transfer.
 #include <ifem/base/statistics.h>
+#include <ifem/coupling/transfer.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/solid/solid.h>
@@ -130,7 +143,8 @@ end
   double
   run(const std::vector<std::pair<std::string, std::string>> &overrides,
       const Tensor<1, 2>                                     &g,
-      const std::string                                      &label)
+      const std::string                                      &label,
+      const bool                                              semi = false)
   {
     const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     ParameterHandler prm;
@@ -140,16 +154,55 @@ end
     const double V0        = problem->get_solid(0).reference_volume();
     double       max_error = 0, max_fluid = 0, max_solid = 0, max_conv = 0;
     Tensor<1, 2> convected;
+    // semi-implicit: the lumped excess masses m_a
+    std::vector<double> lumped;
+    if (semi)
+      {
+        const auto                          &solid = problem->get_solid(0);
+        const auto                          &dh    = solid.get_dof_handler();
+        FEValues<2>                          fv(dh.get_fe(),
+                       solid.quadrature(),
+                       update_values | update_JxW_values);
+        Vector<double>                       row(dh.n_dofs());
+        std::vector<types::global_dof_index> cd(dh.get_fe().n_dofs_per_cell());
+        for (const auto &cell : dh.active_cell_iterators())
+          {
+            fv.reinit(cell);
+            cell->get_dof_indices(cd);
+            for (unsigned int i = 0; i < cd.size(); ++i)
+              for (unsigned int q = 0; q < solid.quadrature().size(); ++q)
+                row[cd[i]] += fv.shape_value(i, q) * fv.JxW(q);
+          }
+        for (const auto &nd : solid.node_dof_indices())
+          lumped.push_back(drho * row[nd[0]]);
+      }
+    ifem::coupling::Transfer<2> transfer; // the driver's default kernel
+    Tensor<1, 2>                moved;    // sum_a m_a (v^n(x^n) - v_s^n)
     for (unsigned int k = 0; k < 30; ++k)
       {
         const Tensor<1, 2> solid_n = problem->solid_excess_momentum(0);
+        if (semi)
+          {
+            auto &ns = problem->get_fluid();
+            transfer.reinit(ns.get_dof_handler(),
+                            ns.get_zero_constraints(),
+                            problem->get_solid(0).current_positions());
+            std::vector<Tensor<1, 2>> v_here;
+            transfer.interpolate(ns.get_solution(), v_here);
+            const auto &v_s = problem->solid_velocities(0);
+            for (unsigned int a = 0; a < lumped.size(); ++a)
+              moved += lumped[a] * (v_here[a] - v_s[a]);
+          }
         problem->do_time_step();
         const Tensor<1, 2> fluid = problem->fluid_momentum();
         convected += 0.01 * convective_term(*problem);
+        // explicit: P uses v_s^n (the lagged inertia), semi-implicit v_s^{n+1}
+        const Tensor<1, 2> solid_part
+          = semi ? problem->solid_excess_momentum(0) : solid_n;
         const Tensor<1, 2> expected
-          = drho * V0 * problem->time() * g - convected;
+          = drho * V0 * problem->time() * g - convected + moved;
         max_conv  = std::max(max_conv, convected.norm());
-        max_error = std::max(max_error, (fluid + solid_n - expected).norm());
+        max_error = std::max(max_error, (fluid + solid_part - expected).norm());
         max_fluid = std::max(max_fluid, fluid.norm());
         max_solid
           = std::max(max_solid, problem->solid_excess_momentum(0).norm());
@@ -186,5 +239,23 @@ main(int argc, char **argv)
                             g,
                             "gravity");
   ifem_tests::check_close("gravity: relative momentum error", settle, 0, 1e-9);
+  const double relax_semi = run({{"FSI/Coupling scheme", "semi-implicit"}},
+                                Tensor<1, 2>(),
+                                "semi-implicit relaxation",
+                                true);
+  ifem_tests::check_close("semi-implicit relaxation: relative momentum error",
+                          relax_semi,
+                          0,
+                          1e-9);
+  const double settle_semi = run({{"FSI/Gravity", "0, -1"},
+                                  {"disc/Solid/Initial displacement", "0; 0"},
+                                  {"FSI/Coupling scheme", "semi-implicit"}},
+                                 g,
+                                 "semi-implicit gravity",
+                                 true);
+  ifem_tests::check_close("semi-implicit gravity: relative momentum error",
+                          settle_semi,
+                          0,
+                          1e-9);
   return ifem_tests::exit_code();
 }

@@ -75,7 +75,16 @@ namespace ifem
        * solid velocity relaxed by Aitken's rule, until the interpolated
        * velocity changes by less than `Sub-iteration tolerance`.
        */
-      subiterated
+      subiterated,
+      /**
+       * The explicit step with the solid's excess inertia implicit: the
+       * lumped nodal mass (rho_s - rho_f) M_a of every solid is spread to
+       * the fluid velocity DoFs and enters the fluid's BDF mass term
+       * (NavierStokes::set_extra_mass), and the inertial part of Eq. 13a
+       * is left out of the spread force (issue 5, "semi-implicit
+       * inertia"). One fluid solve per step.
+       */
+      semi_implicit
     };
 
     /**
@@ -90,7 +99,8 @@ namespace ifem
      *   nodes, `Monitor points`) as for `Problem type = solid`. The solid's
      *   `Time integration`, `Gravity` and `Output` entries are not used;
      *   its field files go to `Output directory/NAME/`.
-     * - `Coupling scheme` (explicit | subiterated), `Gravity` (acts on
+     * - `Coupling scheme` (explicit | subiterated | semi-implicit),
+     *   `Gravity` (acts on
      *   rho_s - rho_f, i.e. buoyancy; the fluid pressure is the one without
      *   the hydrostatic part), `Maximum velocity` (blow-up guard), and the
      *   sub-iteration controls.
@@ -197,6 +207,12 @@ namespace ifem
       /** Spreads all solids' forces at their current positions. */
       void
       spread_forces(TrilinosWrappers::MPI::Vector &total);
+      /**
+       * Spreads all solids' lumped excess masses (rho_s - rho_f) M_a at
+       * their current positions (semi-implicit scheme).
+       */
+      void
+      spread_masses(TrilinosWrappers::MPI::Vector &total);
       /** Interpolates the fluid velocity to every solid's nodes. */
       void
       interpolate_velocities(std::vector<std::vector<Tensor<1, dim>>> &v);
@@ -239,13 +255,17 @@ namespace ifem
       OutputParameters              output;
       CouplingScheme                scheme;
       /** `FSI/Position update = heun` (explicit scheme). */
-      bool                                      heun_update = false;
-      Tensor<1, dim>                            gravity;
-      double                                    max_velocity;
-      double                                    subiteration_tolerance;
-      double                                    subiteration_abs_tolerance;
-      unsigned int                              max_subiterations;
-      double                                    initial_relaxation;
+      bool           heun_update = false;
+      Tensor<1, dim> gravity;
+      double         max_velocity;
+      double         subiteration_tolerance;
+      double         subiteration_abs_tolerance;
+      unsigned int   max_subiterations;
+      double         initial_relaxation;
+      /** `FSI/Force solids`: indices of the solids in drag and lift. */
+      std::vector<unsigned int> force_solids;
+      /** 2 / (rho U^2 A) of the monitors' coefficients. */
+      double                                    coefficient_scale = 0;
       std::unique_ptr<fluid::NavierStokes<dim>> ns;
       std::unique_ptr<fluid::Monitors<dim>>     monitors;
       std::vector<std::unique_ptr<SolidData>>   solids;
