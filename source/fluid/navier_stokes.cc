@@ -293,27 +293,65 @@ namespace ifem
                   pressure_value->set_time(t);
                   value = pressure_value->value(p);
                 }
-              bool found = false;
+              // The pressure DoF at the point; if it is a periodic slave
+              // (i = j), its master j is pinned instead, which pins both
+              // (pinning nothing left p undetermined: a singular matrix).
+              // The DoF is shared by all ranks, so that every rank that
+              // sees it pins it, also one that sees only the master.
+              bool                    found  = false;
+              types::global_dof_index target = numbers::invalid_dof_index;
               for (const auto &cell : dof_handler.active_cell_iterators())
                 if (!cell->is_artificial())
                   for (const unsigned int v : cell->vertex_indices())
                     if (cell->vertex(v).distance(p) < 1e-8 * cell->diameter())
                       {
-                        const types::global_dof_index i
+                        types::global_dof_index i
                           = cell->vertex_dof_index(v, dim);
                         found = true;
-                        if (c.can_store_line(i) && !c.is_constrained(i))
+                        for (unsigned int k = 0; k < dim && c.is_constrained(i);
+                             ++k)
                           {
-                            c.add_line(i);
-                            c.set_inhomogeneity(i, value);
+                            const auto *entries = c.get_constraint_entries(i);
+                            if (entries == nullptr || entries->size() != 1
+                                || (*entries)[0].second != 1.
+                                || c.get_inhomogeneity(i) != 0.)
+                              break;
+                            i = (*entries)[0].first;
                           }
+                        target = std::min(target, i);
                       }
+              target = Utilities::MPI::min(target, comm);
               if (Utilities::MPI::max(found ? 1 : 0, comm) == 0)
                 {
                   std::ostringstream os;
                   os << p;
                   throw InputError("Pressure reference/Point = (" + os.str()
                                    + ") is not a vertex of the mesh");
+                }
+              bool pinned = false;
+              for (const auto &cell : dof_handler.active_cell_iterators())
+                if (!cell->is_artificial())
+                  for (const unsigned int v : cell->vertex_indices())
+                    if (cell->vertex_dof_index(v, dim) == target
+                        && c.can_store_line(target))
+                      {
+                        if (!c.is_constrained(target))
+                          {
+                            c.add_line(target);
+                            c.set_inhomogeneity(target, value);
+                          }
+                        pinned = pinned
+                                 || (c.get_constraint_entries(target)->empty()
+                                     && c.get_inhomogeneity(target) == value);
+                      }
+              if (Utilities::MPI::max(pinned ? 1 : 0, comm) == 0)
+                {
+                  std::ostringstream os;
+                  os << p;
+                  throw InputError("Pressure reference/Point = (" + os.str()
+                                   + "): the pressure there is already "
+                                     "constrained (a hanging node?); choose "
+                                     "another vertex");
                 }
             }
           c.close();
@@ -793,10 +831,12 @@ namespace ifem
       // With `Jacobian reuse`, the last Jacobian (and its factorization)
       // is kept while Newton contracts fast enough; it must have been
       // assembled with the present BDF coefficients and mesh.
+      const TrilinosWrappers::MPI::Vector *stab
+        = use_stabilization_state ? &stabilization_state : nullptr;
       const bool                  reuse   = params.jacobian_reuse > 0.;
       const std::array<double, 4> bdf_now = {{bdf[0], bdf[1], bdf[2], bdf_dt}};
       bool need_jacobian = !reuse || !jacobian_valid || jacobian_bdf != bdf_now;
-      assemble(solution, need_jacobian);
+      assemble(solution, need_jacobian, stab);
       bool fresh = need_jacobian;
       if (need_jacobian)
         {
@@ -828,7 +868,7 @@ namespace ifem
             }
           if (info.newton_iterations > 0 && need_jacobian)
             {
-              assemble(solution, true);
+              assemble(solution, true, stab);
               fresh          = true;
               jacobian_valid = true;
             }
@@ -844,7 +884,7 @@ namespace ifem
               trial = present;
               trial.add(alpha, update);
               ghosted = trial;
-              assemble(ghosted, false);
+              assemble(ghosted, false, stab);
               new_residual = system_rhs.l2_norm();
               if (!params.line_search
                   || new_residual < (1. - 1e-4 * alpha) * residual || ls >= 8)
@@ -886,8 +926,9 @@ namespace ifem
       bdf    = {{0., 0., 0.}};
       bdf_dt = 0;
       make_constraints(current_time);
-      const SolveInfo info = newton("steady solve");
-      time_derivative      = 0;
+      use_stabilization_state = false;
+      const SolveInfo info    = newton("steady solve");
+      time_derivative         = 0;
       return info;
     }
 
@@ -918,6 +959,13 @@ namespace ifem
           tmp = older_solution;
           guess -= tmp;
           solution = guess;
+        }
+      use_stabilization_state = params.tau_extrapolated;
+      if (use_stabilization_state)
+        {
+          // 2 u^n - u^{n-1}: the Newton start above (u^n in step 1).
+          stabilization_state.reinit(owned_dofs, relevant_dofs, comm);
+          stabilization_state = current_step >= 2 ? solution : old_solution;
         }
       try
         {

@@ -144,6 +144,16 @@ namespace ifem
                         "the flow-direction length; non-smooth where the "
                         "flow stops); automatic: full when steady, magnitude "
                         "in time.");
+      prm.declare_entry(
+        "Tau state",
+        "current",
+        Patterns::Selection("current|extrapolated"),
+        "The velocity tau and the element length are computed from in a "
+        "time step: current (the new iterate u^{n+1}; Newton then needs "
+        "d tau/du, see Tau derivative) or extrapolated (2 u^n - u^{n-1}, "
+        "u^n in the first step: tau is fixed during the step, the Jacobian "
+        "exact and the residual smooth, an O(dt^2) change of the scheme). "
+        "Steady solves always use current.");
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");
@@ -377,6 +387,7 @@ namespace ifem
                                : td == "magnitude" ? TauDerivative::magnitude
                                                    : TauDerivative::automatic;
       }
+      tau_extrapolated = prm.get("Tau state") == "extrapolated";
       prm.leave_subsection();
 
       prm.enter_subsection("Nonlinear solver");

@@ -349,6 +349,10 @@ namespace ifem
       TrilinosWrappers::MPI::Vector old_solution;   // ghosted, u^n
       TrilinosWrappers::MPI::Vector older_solution; // ghosted, u^{n-1}
       TrilinosWrappers::MPI::Vector time_derivative;
+      /** Ghosted: the state tau is computed from with `Tau state =
+          extrapolated` (used when use_stabilization_state). */
+      TrilinosWrappers::MPI::Vector stabilization_state;
+      bool                          use_stabilization_state = false;
       TrilinosWrappers::MPI::Vector external_force; // owned, condensed
       bool                          has_external_force = false;
       TrilinosWrappers::MPI::Vector extra_mass; // owned, velocity entries

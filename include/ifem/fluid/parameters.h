@@ -115,6 +115,11 @@ namespace ifem
         automatic
       };
       TauDerivative tau_derivative = TauDerivative::automatic;
+      /** `Stabilization/Tau state = extrapolated`: in a time step, tau and
+          the element length come from 2 u^n - u^{n-1} (u^n in the first
+          step) instead of the new iterate: fixed during the step, so the
+          Jacobian is exact and Newton converges quadratically. */
+      bool tau_extrapolated = false;
 
       /** `Nonlinear solver` */
       double       newton_tolerance          = 1e-9;
