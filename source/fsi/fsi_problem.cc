@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <set>
@@ -191,6 +193,23 @@ namespace ifem
       fluid::Monitors<dim>::declare_parameters(prm);
       coupling::Transfer<dim>::declare_parameters(prm);
 
+      prm.enter_subsection("Output");
+      prm.declare_entry("Checkpoint interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "Write a checkpoint (Output directory/checkpoint.*: "
+                        "the fluid's mesh and solutions, and in "
+                        "checkpoint.fsi every solid's displacement, "
+                        "velocities and the statistics row count) every "
+                        "n-th time step; 0: never.");
+      prm.declare_entry("Restart",
+                        "false",
+                        Patterns::Bool(),
+                        "Continue from the checkpoint in the Output "
+                        "directory: statistics.csv is kept up to the "
+                        "checkpoint's step and appended from there on.");
+      prm.leave_subsection();
+
       prm.enter_subsection("FSI");
       prm.declare_entry("Solids",
                         "",
@@ -284,6 +303,10 @@ namespace ifem
         throw InputError("Time stepping/Scheme: an FSI run needs bdf1 or "
                          "bdf2, not steady");
       output.parse_parameters(prm);
+      prm.enter_subsection("Output");
+      checkpoint_interval = prm.get_integer("Checkpoint interval");
+      restart             = prm.get_bool("Restart");
+      prm.leave_subsection();
       monitors = std::make_unique<fluid::Monitors<dim>>();
       monitors->parse_parameters(prm);
 
@@ -891,8 +914,26 @@ namespace ifem
         = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
       fluid_record = std::make_unique<PVDRecord>(output.file("solution.pvd"));
 
-      ns->make_mesh();
-      ns->setup();
+      const std::string checkpoint = output.file("checkpoint");
+      if (restart)
+        {
+          ns->load(checkpoint);
+          // the field files written so far stay in the fluid's series
+          if (output.write_fields && output.interval > 0)
+            for (unsigned int k = 0; k <= ns->step_number();
+                 k += output.interval)
+              {
+                const std::string name
+                  = "solution-" + Utilities::int_to_string(k, 4) + ".pvtu";
+                if (std::filesystem::exists(output.file(name)))
+                  fluid_record->add(k * fluid_params.time.dt, name);
+              }
+        }
+      else
+        {
+          ns->make_mesh();
+          ns->setup();
+        }
       monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
 
       component_dofs.clear();
@@ -929,7 +970,7 @@ namespace ifem
                     for (unsigned int q = 0; q < quad.size(); ++q)
                       row_sum[cd[i]] += fv.shape_value(i, q) * fv.JxW(q);
                 }
-              const double drho = s->rho - ns->density();
+              const double drho = std::max(s->rho - ns->density(), 0.);
               s->lumped_mass.assign(s->node_dofs.size(), 0.);
               for (unsigned int n = 0; n < s->node_dofs.size(); ++n)
                 {
@@ -972,6 +1013,11 @@ namespace ifem
       time_derivative.reinit(ns->locally_owned_dofs(),
                              ns->locally_relevant_dofs(),
                              comm);
+      if (restart)
+        {
+          load_solids(checkpoint + ".fsi");
+          time_derivative = ns->get_time_derivative();
+        }
       is_set_up = true;
 
       if (Utilities::MPI::this_mpi_process(comm) == 0)
@@ -985,6 +1031,14 @@ namespace ifem
                       << " nodes; ";
           std::cout << Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
                     << scheme_name(scheme) << " coupling" << std::endl;
+        }
+      if (restart)
+        {
+          if (Utilities::MPI::this_mpi_process(comm) == 0)
+            std::cout << "restart from '" << checkpoint << "' at step "
+                      << ns->step_number() << ", t = " << ns->time()
+                      << std::endl;
+          return;
         }
       record_statistics(0, 0, 0, 0.);
       if (output.write_fields && output.interval > 0)
@@ -1066,7 +1120,11 @@ namespace ifem
           for (auto &s : solids)
             {
               std::vector<Tensor<1, dim>> acc(s->v.size());
-              if (!semi)
+              // a solid lighter than the fluid keeps the lagged inertia: its
+              // negative excess mass in the fluid's mass term would leave the
+              // fictitious fluid with (nearly) no mass (the fluid's Newton
+              // fails at rho_s = 0.1 rho_f)
+              if (!semi || s->rho < ns->density())
                 for (unsigned int n = 0; n < acc.size(); ++n)
                   acc[n] = (s->v[n] - s->v_old[n]) / dt;
               try
@@ -1290,6 +1348,105 @@ namespace ifem
           && ((output.interval > 0 && step % output.interval == 0)
               || (output.interval == 0 && step == n_steps)))
         write_output();
+      if (checkpoint_interval > 0 && step % checkpoint_interval == 0)
+        save_checkpoint();
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::save_checkpoint()
+    {
+      TimerOutput::Scope scope(timer, "checkpoint");
+      const std::string  prefix = output.file("checkpoint");
+      // The solids' state first, under a temporary name, moved into place
+      // after the fluid's: a run stopped while writing leaves the previous
+      // checkpoint's .fsi file or none, never one of another step.
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          std::ofstream out(prefix + ".fsi.tmp");
+          out << std::setprecision(17);
+          out << "step " << ns->step_number() << "\n"
+              << "rows " << statistics->n_rows() << "\n"
+              << "outputs " << n_output_files << " " << last_output_step << "\n"
+              << "solids " << solids.size() << "\n";
+          for (const auto &sp : solids)
+            {
+              const SolidData &sd = *sp;
+              const auto      &u  = sd.solid->displacement();
+              out << sd.name << " " << u.size() << " " << sd.v.size() << "\n";
+              for (unsigned int i = 0; i < u.size(); ++i)
+                out << u[i] << "\n";
+              for (const auto *vs : {&sd.v, &sd.v_old})
+                for (const auto &x : *vs)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    out << x[d] << "\n";
+              for (unsigned int d = 0; d < dim; ++d)
+                out << sd.velocity_integral[d] << "\n";
+            }
+          out << "end\n";
+          AssertThrow(out,
+                      ExcMessage("fsi: cannot write " + prefix + ".fsi.tmp"));
+        }
+      ns->save(prefix);
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        std::filesystem::rename(prefix + ".fsi.tmp", prefix + ".fsi");
+      MPI_Barrier(comm);
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::load_solids(const std::string &filename)
+    {
+      std::ifstream in(filename);
+      if (!in)
+        throw InputError("Output/Restart: cannot read '" + filename
+                         + "' (a run with Output/Checkpoint interval > 0 in "
+                           "the same Output directory writes it)");
+      const auto bad = [&filename](const std::string &what) {
+        return InputError("Output/Restart: '" + filename + "': " + what);
+      };
+      std::string  key;
+      unsigned int step = 0, rows = 0, n = 0;
+      in >> key >> step;
+      if (key != "step" || step != ns->step_number())
+        throw bad("its step " + std::to_string(step)
+                  + " is not the fluid checkpoint's "
+                  + std::to_string(ns->step_number()));
+      in >> key >> rows >> key >> n_output_files >> last_output_step >> key
+        >> n;
+      if (!in || n != solids.size())
+        throw bad("it holds " + std::to_string(n) + " solids, FSI/Solids "
+                  + std::to_string(solids.size()));
+      for (auto &sp : solids)
+        {
+          SolidData   &sd = *sp;
+          std::string  name;
+          unsigned int n_u = 0, n_v = 0;
+          in >> name >> n_u >> n_v;
+          Vector<double> u(sd.solid->displacement().size());
+          if (name != sd.name || n_u != u.size() || n_v != sd.v.size())
+            throw bad("solid '" + name + "' (" + std::to_string(n_u)
+                      + " DoFs) does not match solid '" + sd.name + "' ("
+                      + std::to_string(u.size()) + " DoFs)");
+          for (unsigned int i = 0; i < n_u; ++i)
+            in >> u[i];
+          for (auto *vs : {&sd.v, &sd.v_old})
+            for (auto &x : *vs)
+              for (unsigned int d = 0; d < dim; ++d)
+                in >> x[d];
+          for (unsigned int d = 0; d < dim; ++d)
+            in >> sd.velocity_integral[d];
+          sd.solid->set_displacement(u);
+          sd.solid->set_nodal_velocities(sd.v);
+        }
+      in >> key;
+      if (key != "end")
+        throw bad("it is incomplete");
+      locate_solids();
+      // keep the rows up to the checkpoint, drop those a run written past
+      // it may have left
+      statistics->read(output.file("statistics.csv"));
+      statistics->truncate(rows);
     }
 
     template <int dim>

@@ -68,3 +68,9 @@ ifem_add_prm_test(NAME fsi_bad_force_solids
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "FSI/Force solids=flag"
   EXPECT_FAILURE "FSI/Force solids: 'flag' is not one of FSI/Solids")
+# Checkpoint/restart: 12 steps = 6 + restart + 6 (statistics.csv, every
+# column but the wall time), explicit and semi-implicit, 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_restart SOURCE restart.cc COMPONENTS fsi MPI ${_np}
+    ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm)
+endforeach()

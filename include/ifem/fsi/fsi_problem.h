@@ -242,6 +242,17 @@ namespace ifem
                         const unsigned int linear,
                         const unsigned int coupling,
                         const double       wall);
+      /**
+       * Writes Output directory/checkpoint.*: the fluid's (NavierStokes::
+       * save) and checkpoint.fsi (rank 0, text with 17 digits: the step,
+       * the statistics row count, the output counters, every solid's
+       * displacement, v_s^n, v_s^{n-1} and int v_s dOmega_0).
+       */
+      void
+      save_checkpoint();
+      /** Reads checkpoint.fsi (after the fluid's load()); InputError. */
+      void
+      load_solids(const std::string &filename);
       /** Writes the last good state and throws SolverFailure. */
       [[noreturn]] void
       fail(const std::string &what);
@@ -262,6 +273,9 @@ namespace ifem
       double         subiteration_abs_tolerance;
       unsigned int   max_subiterations;
       double         initial_relaxation;
+      /** `Output/Checkpoint interval` (0: none) and `Output/Restart`. */
+      unsigned int checkpoint_interval = 0;
+      bool         restart             = false;
       /** `FSI/Force solids`: indices of the solids in drag and lift. */
       std::vector<unsigned int> force_solids;
       /** 2 / (rho U^2 A) of the monitors' coefficients. */

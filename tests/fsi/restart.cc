@@ -1,0 +1,132 @@
+// Checkpoint/restart of the FSI driver (Output/Checkpoint interval,
+// Output/Restart): the disc in the cavity (prm/disc_in_cavity.prm, the
+// argument) on a coarse mesh, explicit coupling with Heun's update (the
+// step needs v_s^n and v_s^{n-1}: the lagged inertia), direct solver:
+//   (a) 12 steps in one run;
+//   (b) 6 steps with a checkpoint every 3 steps (the one at 6 overwrites
+//       the one at 3), then a restart to 12 in the same Output directory;
+//   (c) the same as (b) with Coupling scheme = semi-implicit, against its
+//       own uninterrupted run.
+// statistics.csv of (b) must equal that of (a) in every column but the wall
+// time, to 1e-9 relative (the restart repeats the same operations on the
+// same data), with one row per step 0..12.
+//   restart PRM
+#include <ifem/base/parameters.h>
+#include <ifem/fsi/fsi_problem.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "../tests.h"
+#include "common.h"
+
+using namespace dealii;
+
+namespace
+{
+  std::map<std::string, std::vector<double>>
+  read_csv(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    ifem_tests::check("can read " + filename, static_cast<bool>(in));
+    std::string line;
+    std::getline(in, line);
+    const auto names = Utilities::split_string_list(line, ',');
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline(in, line))
+      {
+        const auto fields = Utilities::split_string_list(line, ',');
+        for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
+          columns[names[i]].push_back(std::stod(fields[i]));
+      }
+    return columns;
+  }
+
+  void
+  run(const std::string                                      &text,
+      const std::vector<std::pair<std::string, std::string>> &extra)
+  {
+    std::vector<std::pair<std::string, std::string>> overrides
+      = {{"Mesh/Global refinements", "4"},
+         {"disc/Mesh/Global refinements", "2"},
+         {"Time stepping/Time step", "0.02"},
+         {"Output/Write fields", "false"},
+         // a kept Jacobian is not part of the fluid's checkpoint
+         {"Nonlinear solver/Jacobian reuse", "0"}};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    std::ostringstream sink;
+    std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
+    ParameterHandler   prm;
+    auto problem = ifem_tests::make_fsi_problem<2>(prm, text, overrides);
+    problem->run();
+    std::cout.rdbuf(console);
+  }
+
+  void
+  compare(const std::string &full, const std::string &restarted)
+  {
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      return;
+    auto a = read_csv(full + "/statistics.csv");
+    auto b = read_csv(restarted + "/statistics.csv");
+    ifem_tests::check(full + ": 13 rows", a["step"].size() == 13);
+    ifem_tests::check(restarted + ": 13 rows", b["step"].size() == 13);
+    ifem_tests::check(restarted + ": same columns", a.size() == b.size());
+    double max_rel = 0;
+    for (const auto &[name, values] : a)
+      {
+        if (name == "wall_time")
+          continue;
+        const auto &other = b[name];
+        ifem_tests::check(restarted + ": column " + name,
+                          other.size() == values.size());
+        double scale = 0;
+        for (const double x : values)
+          scale = std::max(scale, std::abs(x));
+        for (unsigned int i = 0; i < values.size() && i < other.size(); ++i)
+          max_rel = std::max(max_rel,
+                             std::abs(values[i] - other[i]) / (scale + 1e-300));
+      }
+    std::cout << restarted << ": max relative difference to " << full
+              << " (all columns but wall_time) "
+              << (max_rel < 1e-12 ? std::string("< 1e-12")
+                                  : std::to_string(max_rel))
+              << std::endl;
+    ifem_tests::check_close(restarted + " = " + full, max_rel, 0, 1e-9);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (argc < 2)
+    return 1;
+  const std::string text = ifem::read_file(argv[1]);
+  for (const std::string scheme : {"explicit", "semi-implicit"})
+    {
+      const std::string full = "full-" + scheme, part = "restarted-" + scheme;
+      run(text,
+          {{"Output/Output directory", full},
+           {"FSI/Coupling scheme", scheme},
+           {"Time stepping/End time", "0.24"}});
+      run(text,
+          {{"Output/Output directory", part},
+           {"FSI/Coupling scheme", scheme},
+           {"Time stepping/End time", "0.12"},
+           {"Output/Checkpoint interval", "3"}});
+      run(text,
+          {{"Output/Output directory", part},
+           {"FSI/Coupling scheme", scheme},
+           {"Time stepping/End time", "0.24"},
+           {"Output/Restart", "true"}});
+      compare(full, part);
+    }
+  return ifem_tests::exit_code();
+}
