@@ -189,8 +189,9 @@ def main():
     for name, files in solids.items():
         if step in files:
             segs = solid_edges(files[step], z, dim3)
-            ax.add_collection(LineCollection(segs, colors="white",
-                                             linewidths=0.3))
+            ax.add_collection(LineCollection(
+                segs, colors="k" if a.field == "vorticity" else "white",
+                linewidths=0.3))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
