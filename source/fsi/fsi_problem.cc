@@ -8,6 +8,7 @@
 #include <ifem/physics/force_term.h>
 #include <ifem/solid/solid.h>
 
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
@@ -237,6 +238,25 @@ namespace ifem
                         "and at that Euler predictor (heun, second order in "
                         "the kinematics: far smaller area drift of a "
                         "rotating solid).");
+      prm.declare_entry("Refinement levels near solids",
+                        "0",
+                        Patterns::Integer(0, 10),
+                        "Refine the fluid mesh (p4est) this many levels "
+                        "beyond its initial finest level in the cells "
+                        "within Refinement band of a solid node; 0: off.");
+      prm.declare_entry("Refinement interval",
+                        "1",
+                        Patterns::Integer(0),
+                        "Re-do the refinement near the solids (refining "
+                        "where they come, coarsening where they left) every "
+                        "n-th step; 0: only at the start.");
+      prm.declare_entry("Refinement band",
+                        "2",
+                        Patterns::Double(0.),
+                        "The band around the solid nodes that is refined, "
+                        "in kernel support radii of the refined cells "
+                        "(2 a = 2 c h for rkpm, with c = Coupling/Dilation "
+                        "factor), plus half a cell.");
       prm.declare_entry("Force solids",
                         "",
                         Patterns::Anything(),
@@ -332,6 +352,9 @@ namespace ifem
       subiteration_abs_tolerance = abs_tol;
       max_subiterations          = prm.get_integer("Max sub-iterations");
       initial_relaxation         = prm.get_double("Initial relaxation");
+      refinement_levels   = prm.get_integer("Refinement levels near solids");
+      refinement_interval = prm.get_integer("Refinement interval");
+      refinement_band     = prm.get_double("Refinement band");
       prm.leave_subsection();
       if (!(initial_relaxation > 0))
         throw InputError("FSI/Initial relaxation must be positive");
@@ -988,6 +1011,25 @@ namespace ifem
                              + "/Solid/Initial displacement inverts "
                                "an element");
         }
+      if (!restart)
+        base_level = ns->get_triangulation().n_global_levels() - 1;
+      if (refinement_levels > 0 && !restart)
+        {
+          // one level per pass; the initial condition is set again on the
+          // refined mesh (it may not be representable on the coarse one)
+          for (unsigned int l = 0; l < refinement_levels; ++l)
+            refine_near_solids(false);
+          ns->setup();
+          component_dofs.clear();
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              std::vector<bool> mask(dim + 1, false);
+              mask[d] = true;
+              component_dofs.push_back(
+                DoFTools::extract_dofs(ns->get_dof_handler(),
+                                       ComponentMask(mask)));
+            }
+        }
       try
         {
           locate_solids();
@@ -1054,6 +1096,11 @@ namespace ifem
       unsigned int newton = 0, linear = 0, coupling_iterations = 1;
       step_in_progress = ns->step_number() + 1;
       time_n           = ns->time();
+
+      if (refinement_levels > 0 && refinement_interval > 0
+          && ns->step_number() > 0
+          && ns->step_number() % refinement_interval == 0)
+        refine_near_solids(true);
 
       std::vector<Vector<double>> u_good;
       for (const auto &s : solids)
@@ -1354,6 +1401,90 @@ namespace ifem
 
     template <int dim>
     void
+    FSIProblem<dim>::refine_near_solids(const bool transfer_state)
+    {
+      TimerOutput::Scope scope(timer, "fluid: refinement near solids");
+      auto              &tria   = ns->get_triangulation();
+      const unsigned int target = base_level + refinement_levels;
+      double             c      = 2.;
+      if (!solids.empty())
+        c = 2. * solids.front()->nodes->get_dilation_factor();
+      std::vector<std::vector<Point<dim>>> x;
+      std::vector<BoundingBox<dim>>        boxes;
+      for (const auto &s : solids)
+        {
+          x.push_back(s->solid->current_positions());
+          boxes.emplace_back(x.back());
+        }
+      // a cell is near a solid if a solid node lies within band kernel
+      // radii (of the target level's cell size) plus half the cell
+      const auto near = [&](const auto &cell) {
+        const double h      = cell->diameter() / std::sqrt(double(dim));
+        const double h_fine = h / std::pow(2., double(target) - cell->level());
+        const double r = refinement_band * c * h_fine + 0.5 * cell->diameter();
+        const Point<dim> centre = cell->center();
+        for (unsigned int i = 0; i < x.size(); ++i)
+          {
+            BoundingBox<dim> b = boxes[i];
+            b.extend(r);
+            if (!b.point_inside(centre))
+              continue;
+            for (const auto &p : x[i])
+              if (p.distance(centre) < r)
+                return true;
+          }
+        return false;
+      };
+      bool changed = false;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int level   = cell->level();
+            const bool         is_near = near(cell);
+            if (is_near && level < target)
+              {
+                cell->set_refine_flag();
+                changed = true;
+              }
+            else if (!is_near && level > base_level)
+              {
+                cell->set_coarsen_flag();
+                changed = true;
+              }
+          }
+      if (Utilities::MPI::logical_or(changed, comm) == false)
+        return;
+      if (transfer_state)
+        ns->refine_flagged_cells(); // transfers u, u^n, u^{n-1}, du/dt
+      else
+        {
+          tria.prepare_coarsening_and_refinement();
+          tria.execute_coarsening_and_refinement();
+          return; // setup() follows
+        }
+      component_dofs.clear();
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          std::vector<bool> mask(dim + 1, false);
+          mask[d] = true;
+          component_dofs.push_back(
+            DoFTools::extract_dofs(ns->get_dof_handler(), ComponentMask(mask)));
+        }
+      time_derivative.reinit(ns->locally_owned_dofs(),
+                             ns->locally_relevant_dofs(),
+                             comm);
+      time_derivative = ns->get_time_derivative();
+      for (auto &s : solids)
+        {
+          s->spread.reinit(ns->locally_owned_dofs(), comm);
+          s->spread_mass.reinit(ns->locally_owned_dofs(), comm);
+        }
+      // the transfers notice the new mesh and rebuild their fluid data
+      locate_solids();
+    }
+
+    template <int dim>
+    void
     FSIProblem<dim>::save_checkpoint()
     {
       TimerOutput::Scope scope(timer, "checkpoint");
@@ -1368,6 +1499,7 @@ namespace ifem
           out << "step " << ns->step_number() << "\n"
               << "rows " << statistics->n_rows() << "\n"
               << "outputs " << n_output_files << " " << last_output_step << "\n"
+              << "base_level " << base_level << "\n"
               << "solids " << solids.size() << "\n";
           for (const auto &sp : solids)
             {
@@ -1413,7 +1545,7 @@ namespace ifem
                   + " is not the fluid checkpoint's "
                   + std::to_string(ns->step_number()));
       in >> key >> rows >> key >> n_output_files >> last_output_step >> key
-        >> n;
+        >> base_level >> key >> n;
       if (!in || n != solids.size())
         throw bad("it holds " + std::to_string(n) + " solids, FSI/Solids "
                   + std::to_string(solids.size()));

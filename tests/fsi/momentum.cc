@@ -239,6 +239,18 @@ main(int argc, char **argv)
                             g,
                             "gravity");
   ifem_tests::check_close("gravity: relative momentum error", settle, 0, 1e-9);
+  // the fluid mesh refined near the disc (hanging nodes; done once at the
+  // start, so no solution transfer changes the momentum): spreading, the
+  // constraints and the momentum sum stay exact
+  const double relax_amr = run({{"FSI/Refinement levels near solids", "1"},
+                                {"FSI/Refinement interval", "0"}},
+                               Tensor<1, 2>(),
+                               "relaxation, refined near the disc");
+  ifem_tests::check_close("relaxation, refined near the disc: relative "
+                          "momentum error",
+                          relax_amr,
+                          0,
+                          1e-9);
   const double relax_semi = run({{"FSI/Coupling scheme", "semi-implicit"}},
                                 Tensor<1, 2>(),
                                 "semi-implicit relaxation",

@@ -10,6 +10,7 @@
 // linearly mapped mesh changes exactly by det(I + dt W)^n = (1 + w^2 dt^2)^n.
 // Two solids in one fluid (the list in FSI/Solids) in the rotation case.
 #include <ifem/base/statistics.h>
+#include <ifem/fluid/navier_stokes.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/solid/solid.h>
 
@@ -110,42 +111,57 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
 
-  // uniform flow
-  {
-    const double     dt = 0.02;
-    const Point<2>   U(0.5, 0.25);
-    ParameterHandler prm;
-    auto             problem = ifem_tests::make_fsi_problem<2>(
-      prm,
-      with_dt(scene("0.5; 0.25", "", "c", "output-uniform"), dt)
-        + disc("c", "0.3, 0.4", 0.1),
-      {{"Time stepping/End time", "0.4"}});
-    problem->setup();
-    const auto X = problem->get_solid(0).reference_positions();
-    while (problem->step_number() < 20)
-      problem->do_time_step();
-    const auto x   = problem->get_solid(0).current_positions();
-    double     err = 0;
-    for (unsigned int n = 0; n < x.size(); ++n)
-      err = std::max(err, x[n].distance(X[n] + 20 * dt * U));
-    ifem_tests::check_close("uniform flow: max node path error", err, 0, 1e-11);
-    auto &st = problem->get_statistics();
-    ifem_tests::check_close("uniform flow: c_x",
-                            st.last_value("c_x"),
-                            0.3 + 20 * dt * U[0],
-                            1e-10);
-    ifem_tests::check_close("uniform flow: c_vy",
-                            st.last_value("c_vy"),
-                            U[1],
-                            1e-11);
-    ifem_tests::check_close("uniform flow: area change",
-                            st.last_value("c_volume_change"),
-                            0,
-                            1e-11);
-    if (root)
-      std::cout << "uniform flow: " << x.size() << " nodes, max path error "
-                << err << std::endl;
-  }
+  // uniform flow, on the uniform mesh and with the fluid mesh refined near
+  // the solid (FSI/Refinement levels near solids = 2), re-done every 2
+  // steps as the disc moves: U is exact on every mesh and survives the
+  // solution transfer, so the path stays exact across re-refinements
+  for (const std::string levels : {"0", "2"})
+    {
+      const double     dt = 0.02;
+      const Point<2>   U(0.5, 0.25);
+      ParameterHandler prm;
+      auto             problem = ifem_tests::make_fsi_problem<2>(
+        prm,
+        with_dt(scene("0.5; 0.25", "", "c", "output-uniform"), dt)
+          + disc("c", "0.3, 0.4", 0.1),
+        {{"Time stepping/End time", "0.4"},
+                     {"FSI/Refinement levels near solids", levels},
+                     {"FSI/Refinement interval", "2"}});
+      problem->setup();
+      const auto X = problem->get_solid(0).reference_positions();
+      const auto n_cells_0
+        = problem->get_fluid().get_triangulation().n_global_active_cells();
+      while (problem->step_number() < 20)
+        problem->do_time_step();
+      if (levels != "0")
+        ifem_tests::check("uniform flow: the mesh is refined near the solid",
+                          n_cells_0 > 256);
+      const auto x   = problem->get_solid(0).current_positions();
+      double     err = 0;
+      for (unsigned int n = 0; n < x.size(); ++n)
+        err = std::max(err, x[n].distance(X[n] + 20 * dt * U));
+      ifem_tests::check_close("uniform flow: max node path error",
+                              err,
+                              0,
+                              1e-11);
+      auto &st = problem->get_statistics();
+      ifem_tests::check_close("uniform flow: c_x",
+                              st.last_value("c_x"),
+                              0.3 + 20 * dt * U[0],
+                              1e-10);
+      ifem_tests::check_close("uniform flow: c_vy",
+                              st.last_value("c_vy"),
+                              U[1],
+                              1e-11);
+      ifem_tests::check_close("uniform flow: area change",
+                              st.last_value("c_volume_change"),
+                              0,
+                              1e-11);
+      if (root)
+        std::cout << "uniform flow (refinement levels " << levels << ", "
+                  << n_cells_0 << " cells at the start): " << x.size()
+                  << " nodes, max path error " << err << std::endl;
+    }
 
   // rigid rotation, two solids; Euler and Heun position updates
   for (const std::string update : {"euler", "heun"})

@@ -250,6 +250,16 @@ namespace ifem
        */
       void
       save_checkpoint();
+      /**
+       * One pass of `FSI/Refinement levels near solids`: flags the fluid
+       * cells near a solid node below the target level for refinement and
+       * those away from all solids above the initial level for coarsening.
+       * With @p transfer_state, NavierStokes::refine_flagged_cells()
+       * transfers the fluid state and the driver's vectors and transfers
+       * are rebuilt; without, only the mesh changes (before setup()).
+       */
+      void
+      refine_near_solids(const bool transfer_state);
       /** Reads checkpoint.fsi (after the fluid's load()); InputError. */
       void
       load_solids(const std::string &filename);
@@ -273,6 +283,11 @@ namespace ifem
       double         subiteration_abs_tolerance;
       unsigned int   max_subiterations;
       double         initial_relaxation;
+      /** `FSI/Refinement ...`: levels, interval, band; the initial level. */
+      unsigned int refinement_levels   = 0;
+      unsigned int refinement_interval = 1;
+      double       refinement_band     = 2;
+      unsigned int base_level          = 0;
       /** `Output/Checkpoint interval` (0: none) and `Output/Restart`. */
       unsigned int checkpoint_interval = 0;
       bool         restart             = false;
