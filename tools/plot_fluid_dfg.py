@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""DFG 2D-2: error of cD,max, cL,max and St against wall time.
+
+    tools/plot_fluid_dfg.py [-o PNG] [--from T] LABEL=DIR [LABEL=DIR ...]
+
+Each DIR is the Output directory of a run of prm/dfg_2d2.prm (its
+statistics.csv). Over t >= T (default 6) it evaluates cD,max, cL,max and the
+Strouhal number St = f D / Ubar (f from the upward crossings of cL - mean,
+as tests/fluid/dfg_check.cc), prints a Markdown table (DoFs are read from
+DIR/dofs if present), and plots the relative error against the centres of
+the 1996 bands (cD,max 3.23, cL,max 1.00, St 0.300) over the total wall time
+(the sum of the wall_time column). The default PNG is
+doc/figures/fluid_dfg2d2_error_vs_time.png.
+"""
+import argparse
+import csv
+import os
+
+REF = {"cD_max": 3.23, "cL_max": 1.00, "St": 0.300}
+
+
+def evaluate(directory, t_from):
+    with open(os.path.join(directory, "statistics.csv")) as f:
+        rows = list(csv.DictReader(f))
+    t = [float(r["time"]) for r in rows]
+    cd = [float(r["cD"]) for r in rows]
+    cl = [float(r["cL"]) for r in rows]
+    idx = [i for i in range(len(t)) if t[i] >= t_from]
+    mean = sum(cl[i] for i in idx) / len(idx)
+    crossings = []
+    for i in idx[1:]:
+        if cl[i - 1] - mean < 0 <= cl[i] - mean:
+            crossings.append(t[i - 1] + (t[i] - t[i - 1]) * (mean - cl[i - 1])
+                             / (cl[i] - cl[i - 1]))
+    period = (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+    newton = [float(r["newton_iterations"]) for r in rows]
+    wall = [float(r["wall_time"]) for r in rows]
+    dofs = ""
+    if os.path.exists(os.path.join(directory, "dofs")):
+        dofs = open(os.path.join(directory, "dofs")).read().strip()
+    return {
+        "cD_max": max(cd[i] for i in idx),
+        "cL_max": max(cl[i] for i in idx),
+        "St": 0.1 / period,
+        "wall": sum(wall),
+        "steps": len(rows),
+        "newton": sum(newton) / len(newton),
+        "dofs": dofs,
+    }
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("runs", nargs="+", help="LABEL=DIR")
+    parser.add_argument("--from", dest="t_from", type=float, default=6.0)
+    parser.add_argument("-o", "--output",
+                        default="doc/figures/fluid_dfg2d2_error_vs_time.png")
+    args = parser.parse_args()
+
+    results = []
+    print("| mesh | DoFs | steps | Newton/step | wall | cD,max | err | "
+          "cL,max | err | St | err |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for run in args.runs:
+        label, directory = run.split("=", 1)
+        r = evaluate(directory, args.t_from)
+        results.append((label, r))
+        err = {k: r[k] / REF[k] - 1 for k in REF}
+        print(f"| {label} | {r['dofs']} | {r['steps']} | {r['newton']:.2f} | "
+              f"{r['wall']:.0f} s | {r['cD_max']:.4f} | "
+              f"{100 * err['cD_max']:+.2f} % | {r['cL_max']:.4f} | "
+              f"{100 * err['cL_max']:+.2f} % | {r['St']:.4f} | "
+              f"{100 * err['St']:+.2f} % |")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    walls = [r["wall"] for _, r in results]
+    for key, marker in (("cD_max", "o"), ("cL_max", "s"), ("St", "^")):
+        errs = [max(abs(r[key] / REF[key] - 1), 1e-5) for _, r in results]
+        ax.loglog(walls, errs, marker=marker, label=key)
+    for (label, r), x in zip(results, walls):
+        ax.annotate(label, (x, max(abs(r["cD_max"] / REF["cD_max"] - 1),
+                                   1e-5)),
+                    textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax.axhline(0.01 / 3.23, color="0.6", ls=":", lw=1)
+    ax.axhline(0.01, color="0.6", ls="--", lw=1)
+    ax.axhline(0.005 / 0.3, color="0.6", ls="-.", lw=1)
+    ax.set_xlabel("wall time of the run [s] (2 shared cores)")
+    ax.set_ylabel("|relative error| vs band centre")
+    ax.set_title("DFG 2D-2: error against wall time\n"
+                 "(grey: half band widths of cD,max : , cL,max --, St -.)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=90)
+
+
+if __name__ == "__main__":
+    main()
