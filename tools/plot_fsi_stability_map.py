@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Stability map of the IFEM coupling variants (doc/fsi.md, "Stability map").
 
 Runs prm/disc_in_cavity.prm on a coarse mesh (16x16 fluid, disc 320 cells,
