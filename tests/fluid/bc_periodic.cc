@@ -18,7 +18,11 @@
 //    of E_h(T)/E_h(0) against e^{-4 nu T} must fall under refinement (h and
 //    dt halved) at an observed order >= 1.5 (the scheme is second order in
 //    dt; in h it is second order in L2 before SUPG/PSPG dissipation).
-// Argument "short": only the two coarser Taylor-Green levels (2 ranks).
+// 3. The pressure reference point on the periodic boundary (x = 0 or the
+//    same point x = 2, one of them a periodic slave): p_h = the reference
+//    value everywhere.
+// Argument "short" (the 2-rank run, to keep the default suite fast): without
+// the Taylor-Green part (1 and 3 cross ranks there).
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/function.h>
@@ -78,6 +82,52 @@ namespace
             e += 0.5 * u[q].norm_square() * fe_values.JxW(q);
         }
     return Utilities::MPI::sum(e, MPI_COMM_WORLD);
+  }
+
+  // The pressure reference on a periodic boundary: (0, 0) and (2, 0) are
+  // the same point of the periodic channel, and one of their pressure
+  // DoFs is a periodic slave. Either must pin p to its value.
+  void
+  pressure_reference_on_periodic_boundary()
+  {
+    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    for (const double x : {0., 2.})
+      {
+        NavierStokesParameters params;
+        params.density                 = 1.;
+        params.viscosity               = 0.1;
+        params.mesh.grid_generator     = "subdivided_hyper_rectangle";
+        params.mesh.grid_arguments     = "2,1 : 0,0 : 2,1 : true";
+        params.mesh.global_refinements = 2;
+        params.boundary_conditions
+          = {make_bc(T::periodic, {0}, 1, 0), make_bc(T::noslip, {2, 3})};
+        params.body_force       = "1; 0";
+        params.pressure_point   = {x, 0.};
+        params.pressure_value   = "0.25";
+        params.linear_solver    = NavierStokesParameters::LinearSolver::direct;
+        params.newton_tolerance = 1e-12;
+        NavierStokes<2> ns(MPI_COMM_WORLD, params);
+        ns.make_mesh();
+        ns.setup();
+        ns.solve_steady();
+        double      err = 0;
+        const auto &s   = ns.get_solution();
+        for (const auto &cell : ns.get_dof_handler().active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              err = std::max(err,
+                             std::abs(s[cell->vertex_dof_index(v, 2)] - 0.25));
+        err = Utilities::MPI::max(err, MPI_COMM_WORLD);
+        if (root)
+          std::cout << "Pressure reference at (" << x
+                    << ", 0) on the periodic boundary: p_h = 0.25 everywhere: "
+                    << (err < 1e-10 ? "yes" : "no") << std::endl;
+        ifem_tests::check_close("pressure reference at (" + std::to_string(x)
+                                  + ", 0): p_h - 0.25",
+                                err,
+                                0.,
+                                1e-10);
+      }
   }
 
   template <int dim>
@@ -226,7 +276,7 @@ namespace
   }
 
   void
-  taylor_green_decay(const bool short_run)
+  taylor_green_decay()
   {
     const bool   root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     const double nu = 0.02, end_time = 2.;
@@ -236,7 +286,7 @@ namespace
                 << ", E(T)/E(0) exact " << std::setprecision(6) << exact
                 << "\nlevel  cells  steps  E_h(T)/E_h(0)  error  order\n";
     double             last      = 0;
-    const unsigned int max_level = short_run ? 3 : 4;
+    const unsigned int max_level = 4;
     for (unsigned int level = 2; level <= max_level; ++level)
       {
         const unsigned int n_steps = 5u << (level - 2);
@@ -266,6 +316,8 @@ main(int argc, char **argv)
   const bool short_run = argc > 1 && std::string(argv[1]) == "short";
   periodic_poiseuille<2>();
   periodic_poiseuille<3>();
-  taylor_green_decay(short_run);
+  pressure_reference_on_periodic_boundary();
+  if (!short_run)
+    taylor_green_decay();
   return ifem_tests::exit_code();
 }
