@@ -21,7 +21,7 @@ ifem_add_test(NAME scenes_settling_disc_fine SOURCE settling_disc.cc
   COMPONENTS fsi LABELS benchmark
   ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.12)
 
-# The pulsatile valve, 2d, coarse, the first 0.2 s: bounded, bends
+# The pulsatile valve, 2d, the scene's mesh, the first 0.2 s: bounded, bends
 # downstream; 1 and 2 ranks compare with the same stored output.
 foreach(_np 1 2)
   ifem_add_test(NAME scenes_valve SOURCE valve.cc COMPONENTS fsi

@@ -1,5 +1,5 @@
 // The 2d pulsatile valve (prm/valve_pulsatile.prm, given as the argument) on
-// a coarse mesh (fluid h = 3.1 mm, no refinement box) for 0.2 s, the start
+// its own mesh (fluid h = 6.25 mm, no refinement box) for 0.2 s, the start
 // of the first pulse. Independent checks: the run completes; it stays
 // bounded (the tip moves by less than a tenth of the sheet's length, no
 // solid node faster than ten times the peak inflow, the sheet's area kept
