@@ -6,6 +6,7 @@
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/physics/force_term.h>
+#include <ifem/physics/wall_repulsion.h>
 #include <ifem/solid/solid.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -16,6 +17,7 @@
 
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
@@ -257,6 +259,17 @@ namespace ifem
                         "in kernel support radii of the refined cells "
                         "(2 a = 2 c h for rkpm, with c = Coupling/Dilation "
                         "factor), plus half a cell.");
+      prm.declare_entry("Wall repulsion stiffness",
+                        "0",
+                        Patterns::Double(0.),
+                        "k of a per-node spring k (1 - g/d) pushing solid "
+                        "nodes off the walls of the fluid's bounding box "
+                        "(gap g < d = Wall repulsion distance); 0: off.");
+      prm.declare_entry("Wall repulsion distance",
+                        "0",
+                        Patterns::Double(0.),
+                        "d of Wall repulsion stiffness; 0: one kernel "
+                        "support radius 2 c h of the smallest fluid cell.");
       prm.declare_entry("Force solids",
                         "",
                         Patterns::Anything(),
@@ -355,6 +368,8 @@ namespace ifem
       refinement_levels   = prm.get_integer("Refinement levels near solids");
       refinement_interval = prm.get_integer("Refinement interval");
       refinement_band     = prm.get_double("Refinement band");
+      wall_stiffness      = prm.get_double("Wall repulsion stiffness");
+      wall_distance       = prm.get_double("Wall repulsion distance");
       prm.leave_subsection();
       if (!(initial_relaxation > 0))
         throw InputError("FSI/Initial relaxation must be positive");
@@ -1013,6 +1028,23 @@ namespace ifem
         }
       if (!restart)
         base_level = ns->get_triangulation().n_global_levels() - 1;
+      if (wall_stiffness > 0)
+        {
+          const auto  &tria = ns->get_triangulation();
+          const double h    = GridTools::minimal_cell_diameter(tria)
+                           / std::sqrt(double(dim))
+                           / std::pow(2., double(refinement_levels));
+          const double d
+            = wall_distance > 0
+                ? wall_distance
+                : 2. * solids.front()->nodes->get_dilation_factor() * h;
+          const auto box = GridTools::compute_bounding_box(tria);
+          for (auto &s : solids)
+            s->terms.push_back(
+              std::make_unique<physics::WallRepulsion<dim>>(box,
+                                                            wall_stiffness,
+                                                            d));
+        }
       if (refinement_levels > 0 && !restart)
         {
           // one level per pass; the initial condition is set again on the

@@ -288,6 +288,8 @@ namespace ifem
       unsigned int refinement_interval = 1;
       double       refinement_band     = 2;
       unsigned int base_level          = 0;
+      /** `FSI/Wall repulsion stiffness` and `distance` (0: off / auto). */
+      double wall_stiffness = 0, wall_distance = 0;
       /** `Output/Checkpoint interval` (0: none) and `Output/Restart`. */
       unsigned int checkpoint_interval = 0;
       bool         restart             = false;
