@@ -3,9 +3,14 @@
 #ifndef ifem_tests_h
 #define ifem_tests_h
 
+#include <deal.II/base/utilities.h>
+
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace ifem_tests
 {
@@ -42,6 +47,26 @@ namespace ifem_tests
         std::cerr << "FAILED: " << what << std::endl;
       }
     return ok;
+  }
+
+  /** The columns of a csv file with a header row (statistics.csv, a line
+      probe), by name; a missing file is a failed check. */
+  inline std::map<std::string, std::vector<double>>
+  read_csv(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    check("can read " + filename, static_cast<bool>(in));
+    std::string line;
+    std::getline(in, line);
+    const auto names = dealii::Utilities::split_string_list(line, ',');
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline(in, line))
+      {
+        const auto fields = dealii::Utilities::split_string_list(line, ',');
+        for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
+          columns[names[i]].push_back(std::stod(fields[i]));
+      }
+    return columns;
   }
 
   /** Return this from main(). */

@@ -21,23 +21,7 @@
 
 using namespace dealii;
 
-std::map<std::string, std::vector<double>>
-read_csv(const std::string &filename)
-{
-  std::ifstream in(filename);
-  ifem_tests::check("can read " + filename, static_cast<bool>(in));
-  std::string line;
-  std::getline(in, line);
-  const auto names = Utilities::split_string_list(line, ',');
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line))
-    {
-      const auto fields = Utilities::split_string_list(line, ',');
-      for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
-        columns[names[i]].push_back(std::stod(fields[i]));
-    }
-  return columns;
-}
+using ifem_tests::read_csv;
 
 int
 main(int argc, char **argv)

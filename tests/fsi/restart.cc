@@ -27,27 +27,10 @@
 #include "common.h"
 
 using namespace dealii;
+using ifem_tests::read_csv;
 
 namespace
 {
-  std::map<std::string, std::vector<double>>
-  read_csv(const std::string &filename)
-  {
-    std::ifstream in(filename);
-    ifem_tests::check("can read " + filename, static_cast<bool>(in));
-    std::string line;
-    std::getline(in, line);
-    const auto names = Utilities::split_string_list(line, ',');
-    std::map<std::string, std::vector<double>> columns;
-    while (std::getline(in, line))
-      {
-        const auto fields = Utilities::split_string_list(line, ',');
-        for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
-          columns[names[i]].push_back(std::stod(fields[i]));
-      }
-    return columns;
-  }
-
   void
   run(const std::string                                      &text,
       const std::vector<std::pair<std::string, std::string>> &extra)
