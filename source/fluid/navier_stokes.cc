@@ -45,6 +45,28 @@ namespace ifem
         make_function<dim>(e, dim, name);
         return make_function<dim>(e + "; 0", dim + 1, name);
       }
+
+      // Zeroes the pressure entries of v (locally owned DoFs): an external
+      // force or an extra mass acts on the velocity only.
+      template <int dim>
+      void
+      zero_pressure_entries(const DoFHandler<dim>         &dof_handler,
+                            const IndexSet                &owned_dofs,
+                            TrilinosWrappers::MPI::Vector &v)
+      {
+        const auto                          &fe = dof_handler.get_fe();
+        std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              cell->get_dof_indices(indices);
+              for (unsigned int k = 0; k < indices.size(); ++k)
+                if (fe.system_to_component_index(k).first == dim
+                    && owned_dofs.is_element(indices[k]))
+                  v[indices[k]] = 0;
+            }
+        v.compress(VectorOperation::insert);
+      }
     } // namespace
 
     template <int dim>
@@ -1155,20 +1177,9 @@ namespace ifem
       const TrilinosWrappers::MPI::Vector &force)
     {
       external_force.reinit(owned_dofs, comm);
-      // Pressure entries are not forces; zero them.
       TrilinosWrappers::MPI::Vector f(owned_dofs, comm);
       f = force;
-      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_indices(indices);
-            for (unsigned int k = 0; k < indices.size(); ++k)
-              if (fe.system_to_component_index(k).first == dim
-                  && owned_dofs.is_element(indices[k]))
-                f[indices[k]] = 0;
-          }
-      f.compress(VectorOperation::insert);
+      zero_pressure_entries(dof_handler, owned_dofs, f);
       // Condense: forces on constrained DoFs move to their masters (which
       // may live on another rank), Dirichlet rows carry none. Each DoF is
       // handled by its owner only, so every force is counted once.
@@ -1208,18 +1219,7 @@ namespace ifem
         }
       extra_mass.reinit(owned_dofs, comm);
       extra_mass = m;
-      // Pressure entries carry no inertia; zero them.
-      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_indices(indices);
-            for (unsigned int k = 0; k < indices.size(); ++k)
-              if (fe.system_to_component_index(k).first == dim
-                  && owned_dofs.is_element(indices[k]))
-                extra_mass[indices[k]] = 0;
-          }
-      extra_mass.compress(VectorOperation::insert);
+      zero_pressure_entries(dof_handler, owned_dofs, extra_mass);
       has_extra_mass = extra_mass.linfty_norm() != 0.;
       // The Jacobian contains the extra mass.
       jacobian_valid = false;
