@@ -50,7 +50,7 @@ deal_ii_setup_target(ifem)
 set_target_properties(ifem PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # The scene `build/ifem` runs without an argument, embedded at configure time.
-set(IFEM_DEFAULT_SCENE prm/cavity_re100.prm CACHE STRING "The default scene")
+set(IFEM_DEFAULT_SCENE prm/disc_in_cavity.prm CACHE STRING "The default scene")
 get_filename_component(IFEM_DEFAULT_SCENE_NAME ${IFEM_DEFAULT_SCENE} NAME)
 file(READ ${CMAKE_SOURCE_DIR}/${IFEM_DEFAULT_SCENE} IFEM_DEFAULT_SCENE_TEXT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${IFEM_DEFAULT_SCENE})
