@@ -96,18 +96,6 @@ namespace ifem
       }
 
       template <int dim>
-      std::string
-      point_string(const Point<dim> &p)
-      {
-        std::ostringstream os;
-        os << "(";
-        for (unsigned int d = 0; d < dim; ++d)
-          os << (d ? ", " : "") << p[d];
-        os << ")";
-        return os.str();
-      }
-
-      template <int dim>
       double
       max_norm(const std::vector<Tensor<1, dim>> &v)
       {

@@ -44,18 +44,6 @@ namespace ifem
         return b == std::string::npos ? "" : s.substr(b, e - b + 1);
       }
 
-      template <int dim>
-      std::string
-      point_to_string(const Point<dim> &p)
-      {
-        std::ostringstream os;
-        os << "(";
-        for (unsigned int d = 0; d < dim; ++d)
-          os << (d ? ", " : "") << p[d];
-        os << ")";
-        return os.str();
-      }
-
       // The FE and quadrature are members built in the initializer list, so
       // the degree is read before the rest of the parameters.
       unsigned int
@@ -420,7 +408,7 @@ namespace ifem
             {}
           if (!found)
             throw InputError("Solid/Monitor points: '" + m.first + "' at "
-                             + point_to_string(m.second)
+                             + point_string(m.second)
                              + " is outside the solid mesh");
         }
     }
@@ -570,7 +558,7 @@ namespace ifem
                 {
                   if (inverted.empty())
                     inverted = "cell " + cell->id().to_string() + " at "
-                               + point_to_string(cell->center())
+                               + point_string(cell->center())
                                + " (J = " + std::to_string(J) + ")";
                   continue;
                 }
@@ -1365,7 +1353,7 @@ namespace ifem
                       inverted
                         = "solid: inverted element (J = " + std::to_string(J)
                           + ") in cell " + cell->id().to_string() + " at "
-                          + point_to_string(cell->center())
+                          + point_string(cell->center())
                           + " at t = " + std::to_string(current_time);
                     continue;
                   }

@@ -5,6 +5,9 @@
 #ifndef ifem_base_exceptions_h
 #define ifem_base_exceptions_h
 
+#include <deal.II/base/point.h>
+
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +35,19 @@ namespace ifem
   public:
     using std::runtime_error::runtime_error;
   };
+
+  /** A point as "(x, y)" or "(x, y, z)", for the messages above. */
+  template <int dim>
+  std::string
+  point_string(const dealii::Point<dim> &p)
+  {
+    std::ostringstream os;
+    os << "(";
+    for (unsigned int d = 0; d < dim; ++d)
+      os << (d ? ", " : "") << p[d];
+    os << ")";
+    return os.str();
+  }
 } // namespace ifem
 
 #endif
