@@ -85,3 +85,8 @@ ifem_add_prm_test(NAME fluid_bc_periodic_channel.mpirun2 PRM ${CMAKE_CURRENT_SOU
 ifem_add_prm_test(NAME fluid_bc_slip_channel PRM ${CMAKE_CURRENT_SOURCE_DIR}/bc_slip_channel.prm
   RESULT output-bc-slip/vertical.csv EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/bc_slip_channel.output
   NUMDIFF_REL 1e-12 NUMDIFF_ABS 1e-10)
+# NavierStokes::set_coupling_term (a non-local term on far-apart DoF groups,
+# for the implicit IFEM coupling): Jacobian = FD, quadratic Newton, 1 = 2
+# ranks (the same .output).
+ifem_add_test(NAME fluid_coupling_term SOURCE coupling_term.cc COMPONENTS base fluid NUMDIFF_REL 1e-7)
+ifem_add_test(NAME fluid_coupling_term SOURCE coupling_term.cc COMPONENTS base fluid MPI 2 NUMDIFF_REL 1e-7)

@@ -23,11 +23,13 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 
 #include <array>
 #include <memory>
@@ -50,6 +52,64 @@ namespace ifem
       /** Initial and final l2 norm of the (condensed) residual. */
       double initial_residual = 0;
       double final_residual   = 0;
+    };
+
+    /**
+     * One dense block of a coupling term (CouplingTerm): global fluid DoF
+     * indices, a force vector on them (added to the momentum residual as a
+     * force, like NavierStokes::set_external_force(); entries on pressure
+     * DoFs act on the continuity equation, so leave them zero) and, when the
+     * Jacobian is assembled, d(force)/du. NOTE the sign: the residual is
+     * R = ... - F, so the Newton matrix gets MINUS this jacobian.
+     */
+    struct CouplingBlock
+    {
+      std::vector<types::global_dof_index> dofs;
+      Vector<double>                       force;
+      /** d force_i / d u_j (dofs.size() x dofs.size()); may be empty (then
+          the block adds its force only). */
+      FullMatrix<double> jacobian;
+    };
+
+    /**
+     * A term of the momentum equation that depends on the fluid velocity
+     * through a non-local operator, e.g. the implicit elastic force of an
+     * immersed solid, F(u) = S^T f(d^n + c dt I u), whose Jacobian is a sum
+     * of small dense blocks on groups of fluid DoFs that are not neighbours
+     * in the finite-element sparsity pattern. Set it with
+     * NavierStokes::set_coupling_term(). Each block is condensed with the
+     * zero constraints exactly as a cell matrix is, so hanging nodes,
+     * periodicity and Dirichlet rows are right whatever DoFs a block names.
+     */
+    template <int dim>
+    class CouplingTerm
+    {
+    public:
+      virtual ~CouplingTerm() = default;
+      /**
+       * Groups of DoFs that couple: all pairs within a group enter the
+       * sparsity pattern. Called collectively on every rank by
+       * NavierStokes::set_coupling_term() and update_coupling_sparsity();
+       * each rank may return any subset (the fluid gathers them, so the
+       * union over the ranks counts). A block of blocks() must lie inside
+       * one group.
+       */
+      virtual std::vector<std::vector<types::global_dof_index>>
+      coupling_groups() const = 0;
+      /**
+       * The blocks at the Newton iterate @p u. @p u is ghosted: it holds
+       * the locally relevant DoFs and every DoF of every gathered group,
+       * and satisfies the constraints. Called collectively on every rank in
+       * each assembly (residual: @p jacobian false, the jacobian members may
+       * stay empty). Every block must be returned by exactly one rank (any
+       * rank: the fluid writes into non-owned rows and communicates them).
+       * @p out arrives empty.
+       */
+      virtual void
+      blocks(const TrilinosWrappers::MPI::Vector &u,
+             const bool                           jacobian,
+             std::vector<CouplingBlock>          &out)
+        = 0;
     };
 
     /**
@@ -160,6 +220,30 @@ namespace ifem
        */
       void
       set_extra_mass(const TrilinosWrappers::MPI::Vector &m);
+
+      /**
+       * @name A coupling term (see CouplingTerm)
+       *
+       * set_coupling_term() installs a term depending on u through a
+       * non-local operator (nullptr removes it); it gathers the term's
+       * coupling_groups() and rebuilds the sparsity pattern and the matrix,
+       * so it is collective. Every assemble() then adds, for each block,
+       * its force to the right-hand side and (Jacobian) minus its jacobian
+       * to the matrix, both condensed with the zero constraints (for DoFs
+       * that are not locally relevant, their constraints are fetched from
+       * their owners). Call update_coupling_sparsity() when the groups have
+       * changed (the solid moved); its cost is a sparsity pattern and a
+       * matrix set-up, as in setup(). Either call invalidates a kept
+       * Jacobian (`Jacobian reuse`). setup(), load() and
+       * refine_flagged_cells() remove the term (the DoF numbering changes).
+       * Without a term nothing of this costs anything.
+       */
+      /** @{ */
+      void
+      set_coupling_term(std::shared_ptr<CouplingTerm<dim>> term);
+      void
+      update_coupling_sparsity();
+      /** @} */
 
       /**
        * A body force per unit volume (dim components, or dim + 1 with the
@@ -307,6 +391,17 @@ namespace ifem
       setup_dofs();
       void
       make_constraints(const double t);
+      /** Builds the sparsity pattern (with the coupling term's groups if a
+          term is set) and reinitializes system_matrix with it. */
+      void
+      make_sparsity_pattern();
+      /** The coupling term's blocks at the ghosted @p evaluation_point,
+          condensed into system_matrix (if @p assemble_matrix) and
+          system_rhs; called by assemble() before the compress(). */
+      void
+      assemble_coupling_term(
+        const TrilinosWrappers::MPI::Vector &evaluation_point,
+        const bool                           assemble_matrix);
       /** Newton on the current step; returns its statistics or throws. */
       SolveInfo
       newton(const std::string &what);
@@ -355,8 +450,14 @@ namespace ifem
       bool                          use_stabilization_state = false;
       TrilinosWrappers::MPI::Vector external_force; // owned, condensed
       bool                          has_external_force = false;
-      TrilinosWrappers::MPI::Vector extra_mass; // owned, velocity entries
-      bool                          has_extra_mass = false;
+      /** The coupling term, its constraints (zero_constraints extended to
+          every DoF of its groups and their masters) and a vector ghosted
+          on the locally relevant DoFs and all group DoFs. */
+      std::shared_ptr<CouplingTerm<dim>> coupling_term;
+      AffineConstraints<double>          coupling_constraints;
+      TrilinosWrappers::MPI::Vector      coupling_state;
+      TrilinosWrappers::MPI::Vector      extra_mass; // owned, velocity entries
+      bool                               has_extra_mass = false;
 
       std::vector<std::unique_ptr<Function<dim>>> boundary_functions;
       std::shared_ptr<Function<dim>>              body_force;
