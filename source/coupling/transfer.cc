@@ -942,6 +942,45 @@ namespace ifem
 
 
     template <int dim>
+    std::vector<
+      std::vector<std::pair<std::array<types::global_dof_index, dim>, double>>>
+    Transfer<dim>::gather_dof_weights() const
+    {
+      // flat lists on this rank: (point, dim DoFs) and the weights (plain
+      // vectors: what Utilities::MPI::all_gather packs without extra
+      // serialization headers)
+      std::vector<types::global_dof_index> keys;
+      std::vector<double>                  values;
+      keys.reserve(weight_node.size() * (dim + 1));
+      values.reserve(weight_node.size());
+      for (unsigned int p = 0; p < points.size(); ++p)
+        for (unsigned int k = weight_start[p]; k < weight_start[p + 1]; ++k)
+          {
+            keys.push_back(p);
+            for (unsigned int c = 0; c < dim; ++c)
+              keys.push_back(node_dofs[weight_node[k]][c]);
+            values.push_back(weight_value[k]);
+          }
+      const auto all_keys   = Utilities::MPI::all_gather(communicator, keys);
+      const auto all_values = Utilities::MPI::all_gather(communicator, values);
+      std::vector<std::vector<
+        std::pair<std::array<types::global_dof_index, dim>, double>>>
+        result(points.size());
+      for (unsigned int r = 0; r < all_keys.size(); ++r)
+        for (unsigned int e = 0; e < all_values[r].size(); ++e)
+          {
+            std::array<types::global_dof_index, dim> d;
+            for (unsigned int c = 0; c < dim; ++c)
+              d[c] = all_keys[r][e * (dim + 1) + 1 + c];
+            result[all_keys[r][e * (dim + 1)]].emplace_back(d,
+                                                            all_values[r][e]);
+          }
+      return result;
+    }
+
+
+
+    template <int dim>
     unsigned int
     Transfer<dim>::point_owner(const unsigned int point) const
     {

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace ifem
@@ -1400,6 +1401,69 @@ namespace ifem
               = -r.inertial[n][d] - r.internal[n][d] + r.external[n][d];
           }
       return r;
+    }
+
+    template <int dim>
+    double
+    Solid<dim>::elastic_cell_terms(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const Vector<double>                                 &displacement,
+      Vector<double>                                       &force,
+      FullMatrix<double>                                   *tangent) const
+    {
+      FEValues<dim> fv(fe,
+                       quadrature_formula,
+                       update_gradients | update_JxW_values);
+      fv.reinit(cell);
+      const FEValuesExtractors::Vector     disp(0);
+      const unsigned int                   n_dofs = fe.n_dofs_per_cell();
+      const unsigned int                   n_q    = quadrature_formula.size();
+      std::vector<Tensor<2, dim>>          grad_u(n_q), Grad(n_dofs);
+      std::vector<SymmetricTensor<2, dim>> FtG(n_dofs), CFtG(n_dofs);
+      fv[disp].get_function_gradients(displacement, grad_u);
+      force.reinit(n_dofs);
+      if (tangent)
+        tangent->reinit(n_dofs, n_dofs);
+      double jmin = std::numeric_limits<double>::max();
+      for (unsigned int q = 0; q < n_q; ++q)
+        {
+          const Tensor<2, dim> F = deformation_gradient(grad_u[q]);
+          const double         J = determinant(F);
+          jmin                   = std::min(jmin, J);
+          if (!(J > 0))
+            continue;
+          const SymmetricTensor<2, dim> C   = symmetrize(transpose(F) * F);
+          const auto                    st  = material->stress_and_tangent(C);
+          const Tensor<2, dim>          S   = st.S;
+          const Tensor<2, dim>          P   = F * S;
+          const double                  JxW = fv.JxW(q);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              Grad[i] = fv[disp].gradient(i, q);
+              force(i) += scalar_product(P, Grad[i]) * JxW;
+              if (tangent)
+                {
+                  FtG[i]  = symmetrize(transpose(F) * Grad[i]);
+                  CFtG[i] = st.tangent * FtG[i];
+                }
+            }
+          // as in assemble(): a shape function has one nonzero component,
+          // so the geometric term only couples equal components
+          if (tangent)
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              {
+                const unsigned int   ci = fe.system_to_component_index(i).first;
+                const Tensor<1, dim> SgradNi = S * Grad[i][ci];
+                for (unsigned int j = 0; j < n_dofs; ++j)
+                  {
+                    double k = CFtG[i] * FtG[j];
+                    if (fe.system_to_component_index(j).first == ci)
+                      k += SgradNi * Grad[j][ci];
+                    (*tangent)(i, j) += k * JxW;
+                  }
+              }
+        }
+      return jmin;
     }
 
     template <int dim>

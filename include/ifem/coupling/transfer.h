@@ -240,6 +240,18 @@ namespace ifem
       local_weights(const unsigned int point) const;
 
       /**
+       * The weights of every point onto the fluid velocity DoFs, gathered
+       * from all ranks: for point I the pairs (the dim velocity DoFs of
+       * fluid node J, phi_J(x_I)), the same on every rank. Interpolation of
+       * component d is v_I[d] = sum over the pairs of phi * v[dofs[d]]
+       * (the operator I of the implicit elastic coupling; spreading is its
+       * transpose). Collective.
+       */
+      std::vector<std::vector<
+        std::pair<std::array<types::global_dof_index, dim>, double>>>
+      gather_dof_weights() const;
+
+      /**
        * The rank whose locally owned cell holds point @p point (the one
        * whose cell evaluates the gradient and, for `fe`, the values).
        */

@@ -25,6 +25,7 @@
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
@@ -189,6 +190,25 @@ namespace ifem
       /** The quadrature rule of the cells, which indexes (cell, q). */
       const Quadrature<dim> &
       quadrature() const;
+
+      /**
+       * The elastic part of f_int of fsi_force() on one cell, at the
+       * displacement @p displacement (a complete DoF vector, not
+       * necessarily the solid's own): f_e(i) = int_e P_s : Grad N_i
+       * dOmega_0 (without the fluid stress P_f) in the order of
+       * cell->get_dof_indices(), and, if @p tangent is not null, the
+       * consistent tangent K_e = d f_e / d u_e (material and geometric
+       * parts, the same as the static tangent). Works on any cell (every
+       * rank holds the whole mesh). Returns min J over the cell's
+       * quadrature points; where J <= 0 the point is skipped (the caller
+       * decides: the implicit FSI coupling reports it).
+       */
+      double
+      elastic_cell_terms(
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        const Vector<double>                                 &displacement,
+        Vector<double>                                       &force,
+        FullMatrix<double>                                   *tangent) const;
       /** @} */
 
       /** The displacement at the reference point @p p (any rank). */
