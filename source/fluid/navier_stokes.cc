@@ -657,7 +657,7 @@ namespace ifem
       const double mu        = params.viscosity;
       const double nu        = mu / rho;
       const bool   transient = bdf[0] != 0.;
-      const double dt_tau    = transient ? bdf_dt : 0.;
+      const double dt_tau    = transient && params.tau_time_term ? bdf_dt : 0.;
       const double a0        = transient ? bdf[0] / bdf_dt : 0.;
       const double a1        = transient ? bdf[1] / bdf_dt : 0.;
       const double a2        = transient ? bdf[2] / bdf_dt : 0.;
@@ -721,7 +721,11 @@ namespace ifem
                 const double u_norm = u_stab[q].norm();
                 const double h
                   = flow_direction_length(u_stab[q], scalar_grads, diameter);
-                const double tau   = tau_supg(u_norm, h, nu, dt_tau);
+                const double tau   = tau_supg(u_norm,
+                                            h,
+                                            nu,
+                                            dt_tau,
+                                            params.tau_viscous_constant);
                 const double tau_s = params.supg ? tau : 0.;
                 const double tau_p = params.pspg ? tau : 0.;
                 const double tau_c
@@ -756,9 +760,12 @@ namespace ifem
                             S += std::abs(c);
                             g += (c > 0 ? 1. : (c < 0 ? -1. : 0.)) * grad_N;
                           }
-                        const double         D = nu * S * S / n2;
+                        // c nu / h^2 = (c / 4) nu S^2 / |u|^2
+                        const double nu_c
+                          = 0.25 * params.tau_viscous_constant * nu;
+                        const double         D = nu_c * S * S / n2;
                         const Tensor<1, dim> dD
-                          = nu
+                          = nu_c
                             * (2. * S / n2 * g
                                - 2. * S * S / (n2 * n2) * u_stab[q]);
                         dtau_du

@@ -135,6 +135,16 @@ namespace ifem
                         Patterns::Bool(),
                         "Without PSPG, Q1Q1 is not inf-sup stable.");
       prm.declare_entry("LSIC", "true", Patterns::Bool(), "");
+      prm.declare_entry("Tau time term",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether tau_SUPG/PSPG contains (2/dt)^2 in a time "
+                        "step (false: the steady tau).");
+      prm.declare_entry("Tau viscous constant",
+                        "4",
+                        Patterns::Double(0.),
+                        "c in the viscous term (c nu/h^2)^2 of tau_SUPG/PSPG "
+                        "(4: design.md; 12: lethe's 9 (4 nu/h^2)^2).");
       prm.declare_entry("Tau derivative",
                         "automatic",
                         Patterns::Selection("none|magnitude|full|automatic"),
@@ -377,9 +387,11 @@ namespace ifem
       check_function(initial_pressure, 1, dim, "Initial condition/Pressure");
 
       prm.enter_subsection("Stabilization");
-      supg = prm.get_bool("SUPG");
-      pspg = prm.get_bool("PSPG");
-      lsic = prm.get_bool("LSIC");
+      supg                 = prm.get_bool("SUPG");
+      pspg                 = prm.get_bool("PSPG");
+      lsic                 = prm.get_bool("LSIC");
+      tau_time_term        = prm.get_bool("Tau time term");
+      tau_viscous_constant = prm.get_double("Tau viscous constant");
       {
         const std::string td = prm.get("Tau derivative");
         tau_derivative       = td == "none"        ? TauDerivative::none

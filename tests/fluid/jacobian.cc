@@ -160,6 +160,10 @@ test()
   // 2. tau following u, with the full d tau/du in the Jacobian: exact again.
   params.tau_derivative  = NavierStokesParameters::TauDerivative::full;
   const double following = mismatch<dim>(params, false);
+  // The same with the viscous constant 12 (`Tau viscous constant`).
+  params.tau_viscous_constant = 12.;
+  const double following_12   = mismatch<dim>(params, false);
+  params.tau_viscous_constant = 4.;
   // The default, d tau/du through |u| only: in between.
   params.tau_derivative  = NavierStokesParameters::TauDerivative::magnitude;
   const double magnitude = mismatch<dim>(params, false);
@@ -171,11 +175,14 @@ test()
     std::cout << d << "max |J w - FD| / |J w|: tau frozen " << frozen
               << "; tau frozen with extra mass " << frozen_mass
               << "; tau(u) with d tau/du " << following
+              << " (c_nu = 12: " << following_12 << ")"
               << "; with d tau/d|u| only " << magnitude << "; without d tau/du "
               << without << std::endl;
   ifem_tests::check(d + "Jacobian = FD with tau frozen", frozen < 1e-6);
   ifem_tests::check(d + "Jacobian = FD with extra mass", frozen_mass < 1e-6);
   ifem_tests::check(d + "Jacobian = FD with d tau/du", following < 1e-6);
+  ifem_tests::check(d + "Jacobian = FD with d tau/du, c_nu = 12",
+                    following_12 < 1e-6);
   ifem_tests::check(d + "omitting d tau/du is visible", without > 1e-4);
 }
 

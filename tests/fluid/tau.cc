@@ -45,6 +45,13 @@ main()
               1. / std::sqrt(800.16),
               1e-15);
 
+  // The viscous constant c of `Tau viscous constant` (c nu/h^2)^2: c = 12
+  // in the steady case above: 1600 + 12^2 = 1744.
+  check_close("tau_supg with c_nu = 12",
+              tau_supg(2., 0.1, 0.01, 0., 12.),
+              1. / std::sqrt(1744.),
+              1e-15);
+
   // LSIC: Re_h = |u| h / (2 nu).
   // |u| = 2, h = 0.1, nu = 0.01: Re_h = 10 > 3, z = 1: 0.5 * 0.1 * 2 = 0.1.
   check_close("tau_lsic advective", tau_lsic(2., 0.1, 0.01), 0.1, 1e-15);

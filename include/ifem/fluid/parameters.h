@@ -100,6 +100,14 @@ namespace ifem
       bool supg = true;
       bool pspg = true;
       bool lsic = true;
+      /** `Stabilization/Tau time term`: whether tau_SUPG/PSPG contains the
+          (2/dt)^2 term in a time step. Without it tau is the steady one,
+          which avoids the small-dt degradation of PSPG (tau -> dt/2 -> 0
+          weakens the pressure stabilization). */
+      bool tau_time_term = true;
+      /** `Stabilization/Tau viscous constant` c: the viscous term of
+          tau_SUPG/PSPG is (c nu/h^2)^2 (design.md: c = 4). */
+      double tau_viscous_constant = 4.;
       /** `Stabilization/Tau derivative`: how much of d tau/du (SUPG, PSPG,
           LSIC) the Jacobian contains: none; magnitude (through |u| with the
           element length fixed: smooth); full (also through

@@ -24,17 +24,20 @@ namespace ifem
      * tau_SUPG = [ (2/dt)^2 + (2|u|/h)^2 + (4 nu/h^2)^2 ]^(-1/2), with the
      * kinematic viscosity @p nu = mu/rho. A @p dt of zero (or less) means a
      * steady problem: the (2/dt)^2 term is left out. tau_PSPG is the same
-     * value.
+     * value. @p c_nu replaces the 4 of the viscous term (design.md's
+     * value; 12, i.e. 9 (4 nu/h^2)^2, is the choice of lethe and of
+     * Shakib-type inverse estimates for Q1).
      */
     inline double
     tau_supg(const double u_norm,
              const double h,
              const double nu,
-             const double dt)
+             const double dt,
+             const double c_nu = 4.)
     {
       const double transient = dt > 0 ? (2. / dt) * (2. / dt) : 0.;
       const double advection = 2. * u_norm / h;
-      const double diffusion = 4. * nu / (h * h);
+      const double diffusion = c_nu * nu / (h * h);
       const double inv_square
         = transient + advection * advection + diffusion * diffusion;
       return 1. / std::sqrt(inv_square);
