@@ -18,8 +18,8 @@ namespace ifem
   directory_of(const std::string &filename)
   {
     const auto slash = filename.rfind('/');
-    return slash == std::string::npos ? std::string() :
-                                        filename.substr(0, slash + 1);
+    return slash == std::string::npos ? std::string()
+                                      : filename.substr(0, slash + 1);
   }
 
   void
@@ -67,12 +67,12 @@ namespace ifem
         if (mesh_file.empty())
           throw InputError("Mesh/Grid generator = file, but 'Mesh file' "
                            "is empty");
-        if (!std::ifstream(mesh_file) && mesh_file[0] != '/' &&
-            std::ifstream(base_directory + mesh_file))
+        if (!std::ifstream(mesh_file) && mesh_file[0] != '/'
+            && std::ifstream(base_directory + mesh_file))
           mesh_file = base_directory + mesh_file;
         if (!std::ifstream(mesh_file))
-          throw InputError("Mesh file '" + mesh_file +
-                           "' does not exist or cannot be read");
+          throw InputError("Mesh file '" + mesh_file
+                           + "' does not exist or cannot be read");
       }
 
     local_refinement_boxes.clear();
@@ -96,8 +96,8 @@ namespace ifem
           }
         catch (const std::exception &)
           {
-            throw InputError("Mesh/Local refinement boxes: cannot read '" +
-                             item + "' (expected 'x0,y0 : x1,y1 : n')");
+            throw InputError("Mesh/Local refinement boxes: cannot read '" + item
+                             + "' (expected 'x0,y0 : x1,y1 : n')");
           }
       }
   }
@@ -158,8 +158,8 @@ namespace ifem
               face->set_boundary_id(0);
             else if (c[0] > 2.5 - 1e-10)
               face->set_boundary_id(1);
-            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10 || c[2] < 1e-10 ||
-                     c[2] > 0.41 - 1e-10)
+            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10 || c[2] < 1e-10
+                     || c[2] > 0.41 - 1e-10)
               face->set_boundary_id(3);
             else if (std::hypot(c[0] - 0.5, c[1] - 0.2) < 0.06)
               face->set_boundary_id(2);
@@ -168,11 +168,104 @@ namespace ifem
           }
   }
 
+  void
+  turek_hron_channel(Triangulation<2>  &tria,
+                     const double       shell_region_width,
+                     const unsigned int n_shells,
+                     const double       skewness)
+  {
+    // deal.II's DFG channel [0, 2.2] x [0, 0.41] (cylinder at (0.2, 0.2),
+    // as in the benchmark) and an outlet block [2.2, 2.5] x [0, 0.41] whose
+    // vertices on x = 2.2 are the channel's, merged: conforming, with cells
+    // of the channel's outflow size.
+    Triangulation<2> channel;
+    GridGenerator::channel_with_cylinder(channel,
+                                         shell_region_width,
+                                         n_shells,
+                                         skewness,
+                                         false);
+    std::vector<double> ys, xs;
+    for (const auto &v : channel.get_vertices())
+      {
+        if (std::abs(v[0] - 2.2) < 1e-12)
+          ys.push_back(v[1]);
+        if (std::abs(v[1]) < 1e-12)
+          xs.push_back(v[0]);
+      }
+    std::sort(ys.begin(), ys.end());
+    std::sort(xs.begin(), xs.end());
+    const double       last_width = xs.back() - xs[xs.size() - 2];
+    const unsigned int n_x
+      = std::max(1, static_cast<int>(std::round(0.3 / last_width)));
+    std::vector<std::vector<double>> steps(2);
+    steps[0].assign(n_x, 0.3 / n_x);
+    for (unsigned int i = 1; i < ys.size(); ++i)
+      steps[1].push_back(ys[i] - ys[i - 1]);
+    Triangulation<2> outlet;
+    GridGenerator::subdivided_hyper_rectangle(outlet,
+                                              steps,
+                                              Point<2>(2.2, 0.),
+                                              Point<2>(2.5, 0.41));
+    // the manifold ids of the channel (0: the cylinder faces, 1: the
+    // transfinite cells around it) come along
+    GridGenerator::merge_triangulations(channel, outlet, tria, 1e-12, true);
+    tria.set_manifold(0, PolarManifold<2>(Point<2>(0.2, 0.2)));
+    TransfiniteInterpolationManifold<2> tfi;
+    tfi.initialize(tria);
+    tria.set_manifold(1, tfi);
+    // channel_with_cylinder's colorize ids: 0 inflow (x = 0), 1 outflow
+    // (x = 2.5), 2 cylinder, 3 walls (y = 0, 0.41)
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const Point<2> c = face->center();
+            if (c[0] < 1e-10)
+              face->set_boundary_id(0);
+            else if (c[0] > 2.5 - 1e-10)
+              face->set_boundary_id(1);
+            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10)
+              face->set_boundary_id(3);
+            else
+              face->set_boundary_id(2);
+          }
+  }
+
   template <int dim>
   void
   create_mesh(Triangulation<dim> &tria, const MeshParameters &params)
   {
-    if (params.grid_generator == "dfg_3d_channel")
+    if (params.grid_generator == "turek_hron_channel")
+      {
+        if constexpr (dim != 2)
+          throw InputError("Mesh/Grid generator = turek_hron_channel is a 2d "
+                           "mesh; this is a "
+                           + std::to_string(dim) + "d problem");
+        else
+          {
+            std::vector<double> a = {0.03, 2., 2.};
+            if (!params.grid_arguments.empty())
+              try
+                {
+                  a = Utilities::string_to_double(
+                    Utilities::split_string_list(params.grid_arguments, ':'));
+                  if (a.size() != 3 || a[0] <= 0 || a[1] < 1 || a[2] <= 0)
+                    throw std::invalid_argument("");
+                }
+              catch (const std::exception &)
+                {
+                  throw InputError(
+                    "Mesh/Grid arguments = '" + params.grid_arguments
+                    + "': turek_hron_channel takes 'shell region width : "
+                      "number of shells : skewness' (e.g. 0.03 : 2 : 2.0)");
+                }
+            turek_hron_channel(tria,
+                               a[0],
+                               static_cast<unsigned int>(a[1]),
+                               a[2]);
+          }
+      }
+    else if (params.grid_generator == "dfg_3d_channel")
       {
         if constexpr (dim != 3)
           throw InputError("Mesh/Grid generator = dfg_3d_channel is a 3d "
@@ -208,8 +301,8 @@ namespace ifem
           }
         catch (const std::exception &e)
           {
-            throw InputError("cannot read the mesh file '" + params.mesh_file +
-                             "': " + e.what());
+            throw InputError("cannot read the mesh file '" + params.mesh_file
+                             + "': " + e.what());
           }
       }
     else
@@ -217,7 +310,9 @@ namespace ifem
         try
           {
             GridGenerator::generate_from_name_and_arguments(
-              tria, params.grid_generator, params.grid_arguments);
+              tria,
+              params.grid_generator,
+              params.grid_arguments);
           }
         catch (const std::exception &e)
           {
@@ -228,9 +323,9 @@ namespace ifem
                 d->print_info(os);
                 msg = os.str();
               }
-            throw InputError("Mesh: GridGenerator '" + params.grid_generator +
-                             "' with arguments '" + params.grid_arguments +
-                             "' failed: " + msg);
+            throw InputError("Mesh: GridGenerator '" + params.grid_generator
+                             + "' with arguments '" + params.grid_arguments
+                             + "' failed: " + msg);
           }
       }
     tria.refine_global(params.global_refinements);
@@ -238,9 +333,9 @@ namespace ifem
     for (const auto &box : params.local_refinement_boxes)
       {
         if (box.lower.size() != dim)
-          throw InputError("Mesh/Local refinement boxes: a box of dimension " +
-                           std::to_string(box.lower.size()) +
-                           " in a dim = " + std::to_string(dim) + " mesh");
+          throw InputError("Mesh/Local refinement boxes: a box of dimension "
+                           + std::to_string(box.lower.size())
+                           + " in a dim = " + std::to_string(dim) + " mesh");
         for (unsigned int level = 0; level < box.levels; ++level)
           {
             for (const auto &cell : tria.active_cell_iterators())
@@ -249,8 +344,8 @@ namespace ifem
                   const Point<dim> c      = cell->center();
                   bool             inside = true;
                   for (unsigned int d = 0; d < dim; ++d)
-                    inside = inside && c[d] >= box.lower[d] &&
-                             c[d] <= box.upper[d];
+                    inside
+                      = inside && c[d] >= box.lower[d] && c[d] <= box.upper[d];
                   if (inside)
                     cell->set_refine_flag();
                 }

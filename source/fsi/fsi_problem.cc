@@ -5,6 +5,7 @@
 #include <ifem/fluid/monitors.h>
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/fsi/fsi_problem.h>
+#include <ifem/fsi/implicit_elasticity.h>
 #include <ifem/physics/force_term.h>
 #include <ifem/physics/wall_repulsion.h>
 #include <ifem/solid/solid.h>
@@ -113,6 +114,7 @@ namespace ifem
       {
         return scheme == CouplingScheme::explicit_step ? "explicit"
                : scheme == CouplingScheme::subiterated ? "subiterated"
+               : scheme == CouplingScheme::implicit    ? "implicit"
                                                        : "semi-implicit";
       }
     } // namespace
@@ -126,9 +128,11 @@ namespace ifem
         return CouplingScheme::subiterated;
       if (name == "semi-implicit")
         return CouplingScheme::semi_implicit;
+      if (name == "implicit")
+        return CouplingScheme::implicit;
       throw InputError("FSI/Coupling scheme: '" + name
                        + "' is not known (explicit | subiterated | "
-                         "semi-implicit)");
+                         "semi-implicit | implicit)");
     }
 
     /** Everything the driver keeps per solid. */
@@ -170,6 +174,8 @@ namespace ifem
       std::vector<double>           lumped_mass;
       TrilinosWrappers::MPI::Vector spread_mass;
       Tensor<1, dim>                implicit_inertia;
+      /** d^{n-1} (the implicit scheme's BDF2 position rule). */
+      Vector<double> u_old;
       /** Power of the last step: sum f.v_s and F.v. */
       double power_solid = 0, power_fluid = 0;
     };
@@ -211,7 +217,7 @@ namespace ifem
       prm.declare_entry("Coupling scheme",
                         "explicit",
                         Patterns::Selection(
-                          "explicit|subiterated|semi-implicit"),
+                          "explicit|subiterated|semi-implicit|implicit"),
                         "explicit: the semi-explicit IFEM step of the "
                         "paper (Section 2.2); subiterated: the step "
                         "repeated with the force at the new configuration "
@@ -219,7 +225,11 @@ namespace ifem
                         "semi-implicit: the explicit step with the solid's "
                         "excess mass (rho_s - rho_f) spread to the fluid "
                         "nodes and carried by the fluid's mass term (no "
-                        "lagged inertia force).");
+                        "lagged inertia force); implicit: semi-implicit "
+                        "with the solid's elastic force at the end of the "
+                        "step inside the fluid's Newton solve (d^{n+1} by "
+                        "the fluid's BDF rule from the interpolated "
+                        "velocity; stiff solids at large dt).");
       prm.declare_entry("Position update",
                         "euler",
                         Patterns::Selection("euler|heun"),
@@ -831,6 +841,48 @@ namespace ifem
     }
 
     template <int dim>
+    bool
+    FSIProblem<dim>::spreads_mass() const
+    {
+      return scheme == CouplingScheme::semi_implicit
+             || scheme == CouplingScheme::implicit;
+    }
+
+    namespace
+    {
+      // f_int of P_s alone (no fluid stress) per node at the displacement
+      // @p d, on every rank (the solid mesh is complete everywhere); the
+      // implicit scheme moves this part to the end of the step. Returns
+      // min J.
+      template <int dim>
+      double
+      elastic_nodal_force(const solid::Solid<dim>     &solid,
+                          const Vector<double>        &d,
+                          std::vector<Tensor<1, dim>> &f)
+      {
+        const auto                          &dh = solid.get_dof_handler();
+        Vector<double>                       f_all(dh.n_dofs()), f_e;
+        std::vector<types::global_dof_index> dofs(
+          dh.get_fe().n_dofs_per_cell());
+        double jmin = std::numeric_limits<double>::max();
+        for (const auto &cell : dh.active_cell_iterators())
+          {
+            jmin
+              = std::min(jmin, solid.elastic_cell_terms(cell, d, f_e, nullptr));
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              f_all[dofs[i]] += f_e[i];
+          }
+        const auto &nd = solid.node_dof_indices();
+        f.resize(nd.size());
+        for (unsigned int n = 0; n < nd.size(); ++n)
+          for (unsigned int c = 0; c < dim; ++c)
+            f[n][c] = f_all[nd[n][c]];
+        return jmin;
+      }
+    } // namespace
+
+    template <int dim>
     void
     FSIProblem<dim>::fail(const std::string &what)
     {
@@ -844,8 +896,11 @@ namespace ifem
               "(stable for large density ratios), or a smaller Time "
               "stepping/Time step.";
       else if (scheme == CouplingScheme::semi_implicit)
-        os << "Try FSI/Coupling scheme = subiterated (stiff solids), or a "
-              "smaller Time stepping/Time step.";
+        os << "Try FSI/Coupling scheme = implicit or subiterated (stiff "
+              "solids), or a smaller Time stepping/Time step.";
+      else if (scheme == CouplingScheme::implicit)
+        os << "Try a smaller Time stepping/Time step (the kernel positions "
+              "and the fluid stress are lagged) or a finer solid mesh.";
       else
         os << "Try a smaller Time stepping/Time step, a smaller FSI/Initial "
               "relaxation or more FSI/Max sub-iterations.";
@@ -977,7 +1032,8 @@ namespace ifem
           // the fluid's
           s->solid->initialize_dynamics();
           s->volume_0 = s->solid->reference_volume();
-          if (scheme == CouplingScheme::semi_implicit)
+          s->u_old    = s->solid->displacement();
+          if (spreads_mass())
             {
               // row sums of the consistent mass: int N_a dOmega_0
               const auto            &dh   = s->solid->get_dof_handler();
@@ -1141,7 +1197,15 @@ namespace ifem
         = [&](const std::vector<std::vector<Tensor<1, dim>>> &v) {
             for (unsigned int i = 0; i < solids.size(); ++i)
               {
-                set_positions(*solids[i], u_good[i], v[i], dt);
+                if (scheme == CouplingScheme::implicit)
+                  {
+                    // the rule the force used: d_base + c I u
+                    solids[i]->solid->set_displacement(
+                      elastic_term->displacement(i, v[i]));
+                    solids[i]->solid->set_nodal_velocities(v[i]);
+                  }
+                else
+                  set_positions(*solids[i], u_good[i], v[i], dt);
                 const double jmin = min_jacobian(*solids[i]);
                 if (!(jmin > 0))
                   {
@@ -1183,7 +1247,10 @@ namespace ifem
           // Eq. 13a at x^n with a^n = (v^n - v^{n-1}) / dt, grad v^n;
           // semi-implicit: without the inertia, which the fluid's mass term
           // carries through the spread excess mass
-          const bool semi = scheme == CouplingScheme::semi_implicit;
+          const bool semi = spreads_mass();
+          const bool impl = scheme == CouplingScheme::implicit;
+          // implicit: f_int(P_s) at x^n, taken out of the explicit force
+          std::vector<std::vector<Tensor<1, dim>>> f_el_n(solids.size());
           for (auto &s : solids)
             {
               std::vector<Tensor<1, dim>> acc(s->v.size());
@@ -1202,9 +1269,49 @@ namespace ifem
                 {
                   fail(e.what());
                 }
+              if (impl)
+                {
+                  auto &f = f_el_n[&s - solids.data()];
+                  elastic_nodal_force(*s->solid, s->solid->displacement(), f);
+                  for (unsigned int n = 0; n < f.size(); ++n)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      if (!s->fixed[n][d])
+                        s->force[n][d] += f[n][d];
+                }
             }
           spread_forces(force); // Eq. 13b
           ns->set_external_force(force);
+          if (impl)
+            {
+              // d^{n+1} = d_base + c I u^{n+1}: (a0 d^{n+1} + a1 d^n +
+              // a2 d^{n-1}) / dt = v^{n+1}, the fluid's BDF rule
+              TimerOutput::Scope scope(timer, "coupling: implicit blocks");
+              const auto         a
+                = fluid_params.time.bdf_coefficients(ns->step_number() + 1);
+              if (!elastic_term)
+                elastic_term = std::make_shared<ImplicitElasticity<dim>>();
+              elastic_term->clear();
+              for (auto &s : solids)
+                {
+                  const Vector<double> &d_n  = s->solid->displacement();
+                  Vector<double>        base = d_n;
+                  const auto           &nd   = s->node_dofs;
+                  for (unsigned int n = 0; n < nd.size(); ++n)
+                    for (unsigned int c = 0; c < dim; ++c)
+                      if (!s->fixed[n][c])
+                        {
+                          const auto g = nd[n][c];
+                          base[g]
+                            = -(a[1] * d_n[g] + a[2] * s->u_old[g]) / a[0];
+                        }
+                  elastic_term->add_solid(*s->solid,
+                                          *s->nodes,
+                                          s->fixed,
+                                          base,
+                                          dt / a[0]);
+                }
+              ns->set_coupling_term(elastic_term);
+            }
           if (semi)
             {
               TrilinosWrappers::MPI::Vector mass;
@@ -1246,8 +1353,34 @@ namespace ifem
               {
                 fail(e.what());
               }
+          if (impl)
+            {
+              // the force the fluid's Newton converged on: the explicit
+              // parts plus -f_int(d^{n+1}); the support's share likewise
+              for (unsigned int i = 0; i < solids.size(); ++i)
+                {
+                  auto                       &s = *solids[i];
+                  std::vector<Tensor<1, dim>> f;
+                  const double                jmin
+                    = elastic_nodal_force(*s.solid,
+                                          elastic_term->displacement(i,
+                                                                     v_new[i]),
+                                          f);
+                  if (!(jmin > 0))
+                    fail("an element of solid '" + s.name
+                         + "' inverts (min J = " + std::to_string(jmin) + ")");
+                  for (unsigned int n = 0; n < f.size(); ++n)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      if (s.fixed[n][d])
+                        s.support_force[d] += f_el_n[i][n][d] - f[n][d];
+                      else
+                        s.force[n][d] -= f[n][d];
+                }
+              ns->set_coupling_term(nullptr);
+              spread_forces(force); // at x^n: what the fluid saw
+            }
           compute_power();
-          if (heun_update)
+          if (heun_update && !impl)
             {
               // Heun's rule on the new fluid field: average the velocity at
               // x^n and at the Euler predictor x^n + dt v. For a rotating
@@ -1380,9 +1513,10 @@ namespace ifem
             }
         }
 
-      // x^{n+1} = x^n + dt v^{n+1}
+      // x^{n+1} = x^n + dt v^{n+1} (implicit: the BDF rule)
       for (unsigned int i = 0; i < solids.size(); ++i)
         {
+          solids[i]->u_old = u_good[i];
           solids[i]->v_old = solids[i]->v;
           solids[i]->v     = v_new[i];
         }
@@ -1534,6 +1668,8 @@ namespace ifem
                     out << x[d] << "\n";
               for (unsigned int d = 0; d < dim; ++d)
                 out << sd.velocity_integral[d] << "\n";
+              for (unsigned int i = 0; i < sd.u_old.size(); ++i)
+                out << sd.u_old[i] << "\n";
             }
           out << "end\n";
           AssertThrow(out,
@@ -1588,6 +1724,9 @@ namespace ifem
                 in >> x[d];
           for (unsigned int d = 0; d < dim; ++d)
             in >> sd.velocity_integral[d];
+          sd.u_old.reinit(n_u);
+          for (unsigned int i = 0; i < n_u; ++i)
+            in >> sd.u_old[i];
           sd.solid->set_displacement(u);
           sd.solid->set_nodal_velocities(sd.v);
         }
@@ -1708,10 +1847,8 @@ namespace ifem
           // inertia the extra mass put into the fluid's mass term
           const Tensor<1, dim> fluid_on_solid
             = ns->density() / dt * (v_int - s.velocity_integral) - F_fluid
-              - (scheme == CouplingScheme::semi_implicit
-                     && ns->step_number() > 0
-                   ? s.implicit_inertia
-                   : Tensor<1, dim>());
+              - (spreads_mass() && ns->step_number() > 0 ? s.implicit_inertia
+                                                         : Tensor<1, dim>());
           s.velocity_integral              = v_int;
           fluid_force[&sp - solids.data()] = fluid_on_solid;
           for (unsigned int d = 0; d < dim; ++d)

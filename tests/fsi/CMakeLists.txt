@@ -24,7 +24,7 @@ ifem_add_prm_test(NAME fsi_bad_solid_outside
   EXPECT_FAILURE "a solid lies .partly. outside the fluid domain at t = 0")
 ifem_add_prm_test(NAME fsi_bad_coupling_scheme
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
-  ARGS --set "FSI/Coupling scheme=implicit"
+  ARGS --set "FSI/Coupling scheme=fully-implicit"
   EXPECT_FAILURE "Coupling scheme")
 # Stability edges (doc/fsi.md, stability map; 16x16 fluid, T = 0.5):
 # the explicit step at the edge of its range stays bounded (rho_s = rho_f,
@@ -74,3 +74,15 @@ foreach(_np 1 2)
   ifem_add_test(NAME fsi_restart SOURCE restart.cc COMPONENTS fsi MPI ${_np}
     ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm)
 endforeach()
+# The implicit elastic coupling term (FSI/Coupling scheme = implicit): its
+# block forces sum to the spread -f_int(d(u)) and its block Jacobian equals
+# a finite difference of the spread elastic force w.r.t. the fluid
+# velocity; 2d and 3d, hanging nodes, a clamped Q2 solid; 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_implicit_jacobian SOURCE implicit_jacobian.cc
+    COMPONENTS fsi MPI ${_np})
+endforeach()
+# Mesh/Grid generator = turek_hron_channel: area and boundary lengths of
+# the benchmark's 2.5 x 0.41 channel, conforming.
+ifem_add_test(NAME fsi_turek_hron_mesh SOURCE turek_hron_mesh.cc
+  COMPONENTS base)

@@ -20,7 +20,8 @@ namespace ifem
 
   /**
    * The entries of a `Mesh` subsection:
-   * - `Grid generator`: `dfg_3d_channel` (3d only, dfg_3d_channel()), or
+   * - `Grid generator`: `dfg_3d_channel` (3d only, dfg_3d_channel()),
+   *   `turek_hron_channel` (2d only, turek_hron_channel()), or
    *   a GridGenerator function name (as
    *   GridGenerator::generate_from_name_and_arguments() knows them, e.g.
    *   `hyper_rectangle`, `subdivided_hyper_rectangle`, `channel_with_cylinder`)
@@ -53,8 +54,8 @@ namespace ifem
 
     static void
     declare_parameters(ParameterHandler  &prm,
-                       const std::string &default_generator = "hyper_cube",
-                       const std::string &default_arguments = "0 : 1 : true",
+                       const std::string &default_generator   = "hyper_cube",
+                       const std::string &default_arguments   = "0 : 1 : true",
                        const unsigned int default_refinements = 0);
 
     /**
@@ -92,6 +93,24 @@ namespace ifem
                  const double       shell_region_width = 0.03,
                  const unsigned int n_shells           = 2,
                  const double       skewness           = 2.0);
+
+  /**
+   * The Turek-Hron FSI channel [0, 2.5] x [0, 0.41] around a cylinder of
+   * diameter 0.1 centred at (0.2, 0.2) (Turek & Hron 2006): deal.II's
+   * channel_with_cylinder (the DFG channel, 2.2 long; arguments
+   * @p shell_region_width, @p n_shells, @p skewness as there) merged with
+   * an outlet block [2.2, 2.5] x [0, 0.41] that shares its vertices on
+   * x = 2.2 and has cells of the channel's outflow width. Manifold 0 is the
+   * cylinder (PolarManifold), 1 the transfinite interpolation around it.
+   * Boundary ids: 0 inflow x = 0, 1 outflow x = 2.5, 2 cylinder, 3 walls.
+   * `Grid generator = turek_hron_channel`, `Grid arguments = 0.03 : 2 :
+   * 2.0` (the defaults if empty).
+   */
+  void
+  turek_hron_channel(Triangulation<2>  &tria,
+                     const double       shell_region_width = 0.03,
+                     const unsigned int n_shells           = 2,
+                     const double       skewness           = 2.0);
 
   /** The folder of @p filename ("" if it has none), with a trailing '/'. */
   std::string

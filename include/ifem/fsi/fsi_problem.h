@@ -59,6 +59,9 @@ namespace ifem
   {
     using namespace dealii;
 
+    template <int dim>
+    class ImplicitElasticity;
+
     /** How fluid and solid are coupled within one time step. */
     enum class CouplingScheme
     {
@@ -84,7 +87,19 @@ namespace ifem
        * is left out of the spread force (issue 5, "semi-implicit
        * inertia"). One fluid solve per step.
        */
-      semi_implicit
+      semi_implicit,
+      /**
+       * The semi-implicit step with the solid's elastic force at the end
+       * of the step inside the fluid's Newton solve (issue 5): the force
+       * S^T (-f_int(d^{n+1}(u))) with the BDF position rule
+       * d^{n+1} = d_base + c I u of the fluid's time scheme, kernels at
+       * x^n, and its Jacobian (ImplicitElasticity, a
+       * fluid::CouplingTerm). The other parts of Eq. 13a (fluid stress,
+       * gravity, physics terms) stay explicit; the excess mass is spread
+       * as for semi_implicit. The position update after the solve is the
+       * same rule.
+       */
+      implicit
     };
 
     /**
@@ -296,7 +311,12 @@ namespace ifem
       /** `FSI/Force solids`: indices of the solids in drag and lift. */
       std::vector<unsigned int> force_solids;
       /** 2 / (rho U^2 A) of the monitors' coefficients. */
-      double                                    coefficient_scale = 0;
+      double coefficient_scale = 0;
+      /** The implicit scheme's coupling term (set anew every step). */
+      std::shared_ptr<ImplicitElasticity<dim>> elastic_term;
+      /** Whether the solids' excess mass goes to the fluid's mass term. */
+      bool
+                                                spreads_mass() const;
       std::unique_ptr<fluid::NavierStokes<dim>> ns;
       std::unique_ptr<fluid::Monitors<dim>>     monitors;
       std::vector<std::unique_ptr<SolidData>>   solids;
