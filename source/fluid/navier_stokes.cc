@@ -227,6 +227,7 @@ namespace ifem
       has_external_force = false;
       has_extra_mass     = false;
       jacobian_valid     = false;
+      lumped_mass.clear();
       direct_solver.reset();
       preconditioner.reset();
     }
@@ -644,6 +645,10 @@ namespace ifem
       std::vector<double>         p(n_q);
       std::vector<Tensor<1, dim>> grad_p(n_q);
       std::vector<Vector<double>> force_values(n_q, Vector<double>(dim + 1));
+      // The external nodal force as a density (nodal force over lumped
+      // mass), for the strong residual of SUPG/PSPG only.
+      const bool force_density = has_external_force && params.force_in_residual;
+      std::vector<Tensor<1, dim>> density_values(n_q);
 
       std::vector<Tensor<1, dim>> phi_u(dofs_per_cell);
       std::vector<Tensor<2, dim>> grad_phi_u(dofs_per_cell);
@@ -693,6 +698,9 @@ namespace ifem
             if (body_force)
               body_force->vector_value_list(fe_values.get_quadrature_points(),
                                             force_values);
+            if (force_density)
+              fe_values[velocities].get_function_values(external_force_density,
+                                                        density_values);
 
             const double diameter = cell->diameter();
 
@@ -728,8 +736,9 @@ namespace ifem
                                             params.tau_viscous_constant);
                 const double tau_s = params.supg ? tau : 0.;
                 const double tau_p = params.pspg ? tau : 0.;
-                const double tau_c
-                  = params.lsic ? rho * tau_lsic(u_norm, h, nu) : 0.;
+                const double tau_c = params.lsic ? params.lsic_factor * rho
+                                                     * tau_lsic(u_norm, h, nu)
+                                                 : 0.;
 
                 // d tau / du. `full`: with S = sum_a |u.grad N_a| the
                 // element length is h = 2|u|/S, so tau_SUPG^-2 = (2/dt)^2 +
@@ -793,6 +802,7 @@ namespace ifem
                       dtau_du = 0;
                     if (!params.lsic)
                       dtau_c_du = 0;
+                    dtau_c_du *= params.lsic_factor;
                   }
 
                 Tensor<1, dim> f;
@@ -805,9 +815,14 @@ namespace ifem
                               : Tensor<1, dim>();
                 const Tensor<1, dim> advection = grad_u[q] * u[q];
                 const double         div_u     = trace(grad_u[q]);
-                // The strong momentum residual r_M.
+                // The strong momentum residual r_M; it contains the
+                // external nodal force as a density (the Galerkin term
+                // below keeps the nodal force itself), so that a force
+                // balanced by a pressure gradient leaves r_M = 0 and PSPG
+                // does not turn it into a divergence.
                 const Tensor<1, dim> r_m
-                  = rho * (u_t + advection) - mu * lap_u[q] + grad_p[q] - f;
+                  = rho * (u_t + advection) - mu * lap_u[q] + grad_p[q] - f
+                    - (force_density ? density_values[q] : Tensor<1, dim>());
 
                 for (unsigned int i = 0; i < dofs_per_cell; ++i)
                   {
@@ -1388,6 +1403,45 @@ namespace ifem
         }
       external_force.compress(VectorOperation::add);
       has_external_force = true;
+
+      if (params.force_in_residual)
+        {
+          // d_J = f_J / m_J with the lumped mass m_J = int phi_J of the
+          // velocity DoFs (computed once per mesh); for a force f_J = int
+          // phi_J g of a constant g, d = g exactly, hanging nodes included.
+          if (lumped_mass.size() == 0)
+            {
+              lumped_mass.reinit(owned_dofs, comm);
+              const QGauss<dim>                    quadrature(2);
+              FEValues<dim>                        fv(mapping,
+                               fe,
+                               quadrature,
+                               update_values | update_JxW_values);
+              std::vector<types::global_dof_index> indices(
+                fe.n_dofs_per_cell());
+              Vector<double> local(fe.n_dofs_per_cell());
+              for (const auto &cell : dof_handler.active_cell_iterators())
+                if (cell->is_locally_owned())
+                  {
+                    fv.reinit(cell);
+                    local = 0;
+                    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                      if (fe.system_to_component_index(i).first < dim)
+                        for (unsigned int q = 0; q < quadrature.size(); ++q)
+                          local(i) += fv.shape_value(i, q) * fv.JxW(q);
+                    cell->get_dof_indices(indices);
+                    lumped_mass.add(indices, local);
+                  }
+              lumped_mass.compress(VectorOperation::add);
+            }
+          TrilinosWrappers::MPI::Vector d(owned_dofs, comm);
+          for (const auto i : owned_dofs)
+            if (lumped_mass[i] > 0)
+              d[i] = f[i] / lumped_mass[i];
+          d.compress(VectorOperation::insert);
+          external_force_density.reinit(owned_dofs, relevant_dofs, comm);
+          external_force_density = d;
+        }
     }
 
     template <int dim>

@@ -145,6 +145,18 @@ namespace ifem
                         Patterns::Double(0.),
                         "c in the viscous term (c nu/h^2)^2 of tau_SUPG/PSPG "
                         "(4: design.md; 12: lethe's 9 (4 nu/h^2)^2).");
+      prm.declare_entry("LSIC factor",
+                        "1",
+                        Patterns::Double(0.),
+                        "Multiplies tau_LSIC (residual and Jacobian).");
+      prm.declare_entry("Force in strong residual",
+                        "true",
+                        Patterns::Bool(),
+                        "Whether the external nodal force (the spread FSI "
+                        "force) enters the strong momentum residual of "
+                        "SUPG/PSPG as a density (nodal force / lumped mass); "
+                        "without it PSPG turns a force balanced by a pressure "
+                        "gradient into a spurious divergence.");
       prm.declare_entry("Tau derivative",
                         "automatic",
                         Patterns::Selection("none|magnitude|full|automatic"),
@@ -392,6 +404,8 @@ namespace ifem
       lsic                 = prm.get_bool("LSIC");
       tau_time_term        = prm.get_bool("Tau time term");
       tau_viscous_constant = prm.get_double("Tau viscous constant");
+      lsic_factor          = prm.get_double("LSIC factor");
+      force_in_residual    = prm.get_bool("Force in strong residual");
       {
         const std::string td = prm.get("Tau derivative");
         tau_derivative       = td == "none"        ? TauDerivative::none

@@ -90,3 +90,7 @@ ifem_add_prm_test(NAME fluid_bc_slip_channel PRM ${CMAKE_CURRENT_SOURCE_DIR}/bc_
 # ranks (the same .output).
 ifem_add_test(NAME fluid_coupling_term SOURCE coupling_term.cc COMPONENTS base fluid NUMDIFF_REL 1e-7)
 ifem_add_test(NAME fluid_coupling_term SOURCE coupling_term.cc COMPONENTS base fluid MPI 2 NUMDIFF_REL 1e-7)
+# Stabilization/Force in strong residual: a nodal force balanced by a
+# pressure gives u = 0 exactly with it, a spurious flow without.
+ifem_add_test(NAME fluid_force_residual SOURCE force_residual.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_force_residual SOURCE force_residual.cc COMPONENTS base fluid MPI 2)

@@ -194,7 +194,13 @@ namespace ifem
        * as forces on the continuity equation would be meaningless) added to
        * the right-hand side of the momentum equations as it is, not
        * integrated: it is what the IFEM spreading produces. Constrained
-       * entries are condensed onto their masters.
+       * entries are condensed onto their masters. With `Stabilization/Force
+       * in strong residual` (the default) its density f_J / m_J (m_J = int
+       * phi_J, the lumped mass; before condensation) also enters the strong
+       * momentum residual r_M of SUPG/PSPG as a body force would, so that a
+       * force balanced by a pressure gradient gives r_M = 0 (without it,
+       * PSPG turns such a force into a spurious div u). The force of a
+       * CouplingTerm does not enter r_M.
        */
       void
       set_external_force(const TrilinosWrappers::MPI::Vector &force);
@@ -449,6 +455,11 @@ namespace ifem
       TrilinosWrappers::MPI::Vector stabilization_state;
       bool                          use_stabilization_state = false;
       TrilinosWrappers::MPI::Vector external_force; // owned, condensed
+      /** Ghosted: the external force over the lumped mass (`Force in strong
+          residual`), and that lumped mass (owned; size 0: not computed yet
+          on this mesh). */
+      TrilinosWrappers::MPI::Vector external_force_density;
+      TrilinosWrappers::MPI::Vector lumped_mass;
       bool                          has_external_force = false;
       /** The coupling term, its constraints (zero_constraints extended to
           every DoF of its groups and their masters) and a vector ghosted

@@ -108,6 +108,12 @@ namespace ifem
       /** `Stabilization/Tau viscous constant` c: the viscous term of
           tau_SUPG/PSPG is (c nu/h^2)^2 (design.md: c = 4). */
       double tau_viscous_constant = 4.;
+      /** `Stabilization/LSIC factor`: multiplies tau_LSIC. */
+      double lsic_factor = 1.;
+      /** `Stabilization/Force in strong residual`: the external nodal force
+          (NavierStokes::set_external_force) enters r_M of SUPG/PSPG as a
+          density (nodal force / lumped mass). */
+      bool force_in_residual = true;
       /** `Stabilization/Tau derivative`: how much of d tau/du (SUPG, PSPG,
           LSIC) the Jacobian contains: none; magnitude (through |u| with the
           element length fixed: smooth); full (also through
