@@ -2,7 +2,9 @@
 // [0, 2.5] x [0, 0.41]^2, the volume 2.5 H^2 - pi R^2 H and the areas of the
 // boundary ids (inflow H^2, outflow H^2, cylinder 2 pi R H, walls) against
 // the exact values with a Q2 mapping after refinement (the cylinder and the
-// transfinite manifold must follow the circle, so the error falls with h).
+// transfinite manifold must follow the circle, so the error falls with h),
+// also with one more level in the box of the 3D-1Z box run (hanging nodes
+// in 3d next to the curved cylinder: the refined faces must lie on it).
 #include <ifem/base/mesh.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -28,13 +30,23 @@ main()
   const double exact_area[4]
     = {H * H, H * H, 2 * M_PI * R * H, 2 * L * H + 2 * (L * H - M_PI * R * R)};
   double last_error = 1;
-  for (unsigned int level = 0; level < 2; ++level)
+  // level 2 = level 1 plus the box of the 3D-1Z box run around the
+  // cylinder and the near wake (hanging nodes on the curved cylinder).
+  for (unsigned int level = 0; level < 3; ++level)
     {
       Triangulation<3>     tria;
       ifem::MeshParameters params;
       params.grid_generator     = "dfg_3d_channel";
       params.grid_arguments     = "";
-      params.global_refinements = level;
+      params.global_refinements = std::min(level, 1u);
+      if (level == 2)
+        {
+          ifem::MeshParameters::Box box;
+          box.lower                     = {0.35, 0.05, 0.};
+          box.upper                     = {0.9, 0.35, 0.41};
+          box.levels                    = 1;
+          params.local_refinement_boxes = {box};
+        }
       ifem::create_mesh(tria, params);
       const auto box = GridTools::compute_bounding_box(tria);
       if (level == 0)
