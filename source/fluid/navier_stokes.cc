@@ -23,6 +23,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -1106,8 +1107,10 @@ namespace ifem
           const bool fresh_jacobian = fresh;
           fresh                     = false;
 
-          double alpha        = 1.;
-          double new_residual = 0;
+          double alpha         = 1.;
+          double new_residual  = 0;
+          double best_alpha    = 0.;
+          double best_residual = std::numeric_limits<double>::infinity();
           for (unsigned int ls = 0;; ++ls)
             {
               trial = present;
@@ -1115,10 +1118,48 @@ namespace ifem
               ghosted = trial;
               assemble(ghosted, false, stab);
               new_residual = system_rhs.l2_norm();
+              if (new_residual < best_residual)
+                {
+                  best_residual = new_residual;
+                  best_alpha    = alpha;
+                }
               if (!params.line_search
                   || new_residual < (1. - 1e-4 * alpha) * residual || ls >= 8)
                 break;
               alpha *= 0.5;
+            }
+          if (params.line_search
+              && !(new_residual < (1. - 1e-4 * alpha) * residual))
+            {
+              // No sufficient decrease in 8 halvings: never accept an
+              // increase of the residual. Keep the best trial if it still
+              // decreases it; an old Jacobian is replaced below; with a
+              // fresh one the step is hopeless.
+              if (best_residual < residual)
+                {
+                  if (best_alpha != alpha)
+                    {
+                      alpha = best_alpha;
+                      trial = present;
+                      trial.add(alpha, update);
+                      ghosted = trial;
+                      assemble(ghosted, false, stab);
+                      new_residual = system_rhs.l2_norm();
+                    }
+                }
+              else if (fresh_jacobian)
+                {
+                  std::ostringstream os;
+                  os << what << ": the Newton line search found no decrease "
+                     << "of the residual " << residual << " in 8 halvings "
+                     << "of the step (smallest " << best_residual
+                     << " at step length " << best_alpha << ", Newton "
+                     << "iteration " << info.newton_iterations + 1
+                     << "). The Jacobian does not fit the residual or the "
+                        "state is too far from a solution: try a smaller "
+                        "time step or a ramp of the boundary data.";
+                  throw SolverFailure(os.str());
+                }
             }
           ++info.newton_iterations;
           if (reuse)

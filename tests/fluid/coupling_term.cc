@@ -8,7 +8,11 @@
 // converges quadratically (a Newton loop on assemble() with the exact
 // Jacobian from a 5 % perturbation: r_{k+1} <= 100 r_k^2 / r_0) and
 // solve_steady() converges with it and pulls the groups together (their spread
-// shrinks); (c) the printed values are the same on 1 and 2 ranks (one .output).
+// shrinks); (c) the printed values are the same on 1 and 2 ranks (one
+// .output); (d) with a Jacobian of the wrong sign the line search does not
+// accept an increase of the residual: Newton stops with a SolverFailure
+// naming it (`Nonlinear solver/Line search`).
+#include <ifem/base/exceptions.h>
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
@@ -82,10 +86,12 @@ namespace
   public:
     GroupSpring(const std::vector<std::vector<types::global_dof_index>> &g,
                 const double                                             k,
-                const double                                             c)
+                const double                                             c,
+                const bool wrong_sign = false)
         : groups(g)
         , k(k)
         , c(c)
+        , sign(wrong_sign ? -1. : 1.)
         , rank(Utilities::MPI::this_mpi_process(MPI_COMM_WORLD))
         , n_ranks(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD))
     {}
@@ -124,8 +130,8 @@ namespace
                 b.force(a)     = -k * d - c * d * d * d;
                 if (jacobian)
                   for (unsigned int e = 0; e < n; ++e)
-                    b.jacobian(a, e)
-                      = -(k + 3. * c * d * d) * ((a == e ? 1. : 0.) - 1. / n);
+                    b.jacobian(a, e) = -sign * (k + 3. * c * d * d)
+                                       * ((a == e ? 1. : 0.) - 1. / n);
               }
             out.push_back(b);
           }
@@ -133,7 +139,7 @@ namespace
 
   private:
     const std::vector<std::vector<types::global_dof_index>> groups;
-    const double                                            k, c;
+    const double                                            k, c, sign;
     const unsigned int                                      rank, n_ranks;
   };
 
@@ -417,6 +423,27 @@ namespace
                       difference < 1e-9);
     ifem_tests::check("the term pulls the groups together",
                       with_term < 0.5 * plain_spread);
+
+    // (d) A Jacobian of the wrong sign on a stiff term gives an ascent
+    // direction: the line search must not accept an increase of the
+    // residual but stop with a SolverFailure that says so.
+    ns.set_coupling_term(
+      std::make_shared<GroupSpring<dim>>(groups, 1e4, 0., true));
+    std::string message;
+    try
+      {
+        ns.solve_steady();
+      }
+    catch (const ifem::SolverFailure &e)
+      {
+        message = e.what();
+      }
+    if (root)
+      std::cerr << "wrong Jacobian: " << message << std::endl;
+    ifem_tests::check("a wrong Jacobian stops Newton with the line search "
+                      "named",
+                      message.find("line search found no decrease")
+                        != std::string::npos);
 
     // Removing the term restores the plain solve.
     ns.set_coupling_term(nullptr);
