@@ -1,31 +1,99 @@
-// Shared by the fsi tests: an FSIProblem built from the text of a .prm
-// exactly as build/ifem builds it (two-pass declaration, strict parse).
+// Shared by the fsi and scenes tests: an FSIProblem built from the text of
+// a .prm exactly as build/ifem builds it (two-pass declaration, strict
+// parse), run with the driver's console output kept out of the test's own
+// output, and the printing of a run's last statistics values.
 #ifndef ifem_tests_fsi_common_h
 #define ifem_tests_fsi_common_h
 
 #include <ifem/base/parameters.h>
+#include <ifem/base/statistics.h>
 #include <ifem/fsi/fsi_problem.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <iomanip>
+#include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace ifem_tests
 {
+  using Overrides = std::vector<std::pair<std::string, std::string>>;
+
   template <int dim>
   std::unique_ptr<ifem::fsi::FSIProblem<dim>>
-  make_fsi_problem(
-    dealii::ParameterHandler                               &prm,
-    const std::string                                      &text,
-    const std::vector<std::pair<std::string, std::string>> &overrides = {})
+  make_fsi_problem(dealii::ParameterHandler &prm,
+                   const std::string        &text,
+                   const Overrides          &overrides = {})
   {
     ifem::declare_top_level_parameters(prm);
     ifem::fsi::FSIProblem<dim>::declare_parameters(prm, text);
     ifem::parse_parameters(prm, text, "test", overrides);
     return std::make_unique<ifem::fsi::FSIProblem<dim>>(prm);
+  }
+
+  /**
+   * make_fsi_problem() and run(), with the driver's console lines (they
+   * carry wall times) sent to a sink, so that what the test prints can be
+   * compared by numdiff. @p prm must outlive the returned problem.
+   */
+  template <int dim>
+  std::unique_ptr<ifem::fsi::FSIProblem<dim>>
+  run_quietly(dealii::ParameterHandler &prm,
+              const std::string        &text,
+              const Overrides          &overrides = {})
+  {
+    std::ostringstream sink;
+    std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
+    try
+      {
+        auto problem = make_fsi_problem<dim>(prm, text, overrides);
+        problem->run();
+        std::cout.rdbuf(console);
+        return problem;
+      }
+    catch (...)
+      {
+        std::cout.rdbuf(console);
+        std::cerr << sink.str();
+        throw;
+      }
+  }
+
+  /** Prints "column = last value" (8 digits) of each column, on rank 0. */
+  inline void
+  print_last_values(const ifem::Statistics         &st,
+                    const std::vector<std::string> &columns)
+  {
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      return;
+    std::cout << std::setprecision(8);
+    for (const auto &c : columns)
+      std::cout << c << " = " << st.last_value(c) << std::endl;
+  }
+
+  /**
+   * The end of the tests' box scenes: pressure reference at @p point, a
+   * tight Newton tolerance and the direct solver (the balances are checked
+   * to round-off), no field output, and the solid list.
+   */
+  inline std::string
+  box_solver_output_text(const std::string &point,
+                         const std::string &output,
+                         const std::string &solids)
+  {
+    return "subsection Pressure reference\n  set Point = " + point
+           + "\nend\nsubsection Nonlinear solver\n  set Tolerance = 1e-12\n"
+             "end\nsubsection Linear solver\n  set Method = direct\nend\n"
+             "subsection Output\n  set Output directory = "
+           + output
+           + "\n  set Write fields = false\nend\nsubsection FSI\n"
+             "  set Solids = "
+           + solids + "\nend\n";
   }
 } // namespace ifem_tests
 

@@ -26,26 +26,18 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   AssertThrow(argc > 1,
               ExcMessage("usage: disc_cavity prm/disc_in_cavity.prm"));
-  // the driver's progress lines carry wall times: keep them out of the
-  // output that numdiff compares
-  std::ostringstream sink;
-  std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
-  ParameterHandler   prm;
-  auto               problem
-    = ifem_tests::make_fsi_problem<2>(prm,
-                                      ifem::read_file(argv[1]),
-                                      {{"Mesh/Global refinements", "5"},
-                                       {"disc/Mesh/Global refinements", "3"},
-                                       {"Time stepping/Time step", "0.05"},
-                                       {"Time stepping/End time", "1"},
-                                       {"Output/Output directory",
-                                        "output-disc"},
-                                       {"Output/Output interval", "10"}});
-  problem->run();
-  std::cout.rdbuf(console);
+  ParameterHandler prm;
+  auto             problem
+    = ifem_tests::run_quietly<2>(prm,
+                                 ifem::read_file(argv[1]),
+                                 {{"Mesh/Global refinements", "5"},
+                                  {"disc/Mesh/Global refinements", "3"},
+                                  {"Time stepping/Time step", "0.05"},
+                                  {"Time stepping/End time", "1"},
+                                  {"Output/Output directory", "output-disc"},
+                                  {"Output/Output interval", "10"}});
   auto &st = problem->get_statistics();
   ifem_tests::check("20 steps", problem->step_number() == 20);
   const double dx = st.last_value("disc_x") - 0.6,
@@ -65,21 +57,17 @@ main(int argc, char **argv)
                           st.last_value("disc_power_mismatch"),
                           0,
                           1e-10 * (1 + std::abs(st.last_value("disc_power"))));
-  if (root)
-    {
-      std::cout << std::setprecision(8);
-      for (const std::string c : {"time",
-                                  "disc_x",
-                                  "disc_y",
-                                  "disc_vx",
-                                  "disc_vy",
-                                  "disc_volume",
-                                  "disc_force_x",
-                                  "disc_force_y",
-                                  "disc_strain_energy",
-                                  "P_ux",
-                                  "P_uy"})
-        std::cout << c << " = " << st.last_value(c) << std::endl;
-    }
+  ifem_tests::print_last_values(st,
+                                {"time",
+                                 "disc_x",
+                                 "disc_y",
+                                 "disc_vx",
+                                 "disc_vy",
+                                 "disc_volume",
+                                 "disc_force_x",
+                                 "disc_force_y",
+                                 "disc_strain_energy",
+                                 "P_ux",
+                                 "P_uy"});
   return ifem_tests::exit_code();
 }

@@ -80,22 +80,8 @@ subsection Boundary conditions
     set Periodic direction = 1
   end
 end
-subsection Pressure reference
-  set Point = 0.25, 0.25
-end
-subsection Nonlinear solver
-  set Tolerance = 1e-12
-end
-subsection Linear solver
-  set Method = direct
-end
-subsection Output
-  set Output directory = output-momentum
-  set Write fields = false
-end
-subsection FSI
-  set Solids = disc
-end
+)" + ifem_tests::box_solver_output_text("0.25, 0.25", "output-momentum", "disc")
+                           + R"(
 subsection disc
   subsection Mesh
     set Grid generator = hyper_ball

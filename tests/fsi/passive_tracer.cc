@@ -66,23 +66,7 @@ subsection Body force
   set Force = )"
            + body_force + R"(
 end
-subsection Pressure reference
-  set Point = 0, 0
-end
-subsection Nonlinear solver
-  set Tolerance = 1e-12
-end
-subsection Linear solver
-  set Method = direct
-end
-subsection Output
-  set Output directory = )"
-           + output + R"(
-  set Write fields = false
-end
-subsection FSI
-  set Solids = )"
-           + solids + "\nend\n";
+)" + ifem_tests::box_solver_output_text("0, 0", output, solids);
   }
 
   std::string

@@ -43,12 +43,8 @@ namespace
          // a kept Jacobian is not part of the fluid's checkpoint
          {"Nonlinear solver/Jacobian reuse", "0"}};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    std::ostringstream sink;
-    std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
-    ParameterHandler   prm;
-    auto problem = ifem_tests::make_fsi_problem<2>(prm, text, overrides);
-    problem->run();
-    std::cout.rdbuf(console);
+    ParameterHandler prm;
+    ifem_tests::run_quietly<2>(prm, text, overrides);
   }
 
   void

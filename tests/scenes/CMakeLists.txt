@@ -28,3 +28,16 @@ foreach(_np 1 2)
     MPI ${_np} ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile.prm
     NUMDIFF_REL 1e-6 NUMDIFF_ABS 1e-12)
 endforeach()
+
+# The disc in the cavity: its area change is the boundary flux of its nodal
+# velocity, split into the fluid's divergence and the kernel's interpolation
+# error (the diagnosis of issue 5's area target, doc/fsi.md). Here the
+# identity on the coarse regression set-up (32x32, 20 steps of 0.05); the
+# full turn is `disc_area_budget prm/disc_in_cavity.prm` by hand.
+ifem_add_test(NAME scenes_disc_area_budget SOURCE disc_area_budget.cc
+  COMPONENTS fsi
+  ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm --every 5
+    --set "Mesh/Global refinements=5" --set "disc/Mesh/Global refinements=3"
+    --set "Time stepping/Time step=0.05" --set "Time stepping/End time=1"
+    --set "Output/Output directory=output-budget"
+    --set "Output/Write fields=false")

@@ -27,26 +27,18 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   AssertThrow(argc > 1, ExcMessage("usage: valve prm/valve_pulsatile.prm"));
-  // the driver's progress lines carry wall times: keep them out of the
-  // output that numdiff compares
-  std::ostringstream sink;
-  std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
-  ParameterHandler   prm;
-  auto               problem
-    = ifem_tests::make_fsi_problem<2>(prm,
-                                      ifem::read_file(argv[1]),
-                                      {{"Mesh/Global refinements", "3"},
-                                       {"Mesh/Local refinement boxes", ""},
-                                       {"Time stepping/Time step", "1e-3"},
-                                       {"Time stepping/End time", "0.2"},
-                                       {"FSI/Maximum velocity", "0.75"},
-                                       {"Output/Output directory",
-                                        "output-valve"},
-                                       {"Output/Write fields", "false"}});
-  problem->run();
-  std::cout.rdbuf(console);
+  ParameterHandler prm;
+  auto             problem
+    = ifem_tests::run_quietly<2>(prm,
+                                 ifem::read_file(argv[1]),
+                                 {{"Mesh/Global refinements", "3"},
+                                  {"Mesh/Local refinement boxes", ""},
+                                  {"Time stepping/Time step", "1e-3"},
+                                  {"Time stepping/End time", "0.2"},
+                                  {"FSI/Maximum velocity", "0.75"},
+                                  {"Output/Output directory", "output-valve"},
+                                  {"Output/Write fields", "false"}});
   auto &st = problem->get_statistics();
   ifem_tests::check("200 steps", problem->step_number() == 200);
   const double ux = st.last_value("tip_ux"), uy = st.last_value("tip_uy");
@@ -58,19 +50,15 @@ main(int argc, char **argv)
                           st.last_value("sheet_volume_change"),
                           0,
                           1e-2);
-  if (root)
-    {
-      std::cout << std::setprecision(8);
-      for (const std::string c : {"time",
-                                  "sheet_x",
-                                  "sheet_y",
-                                  "sheet_vx",
-                                  "sheet_vy",
-                                  "sheet_volume",
-                                  "sheet_strain_energy",
-                                  "tip_ux",
-                                  "tip_uy"})
-        std::cout << c << " = " << st.last_value(c) << std::endl;
-    }
+  ifem_tests::print_last_values(st,
+                                {"time",
+                                 "sheet_x",
+                                 "sheet_y",
+                                 "sheet_vx",
+                                 "sheet_vy",
+                                 "sheet_volume",
+                                 "sheet_strain_energy",
+                                 "tip_ux",
+                                 "tip_uy"});
   return ifem_tests::exit_code();
 }
