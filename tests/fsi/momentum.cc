@@ -28,6 +28,8 @@
 // consistent integral of v_s agree) grows by the above plus the solid mass
 // moved from x^{n-1} to x^n, sum_a m_a (v^n(x_a^n) - v^n(x_a^{n-1})); the
 // test interpolates v^n at x^n itself with its own Transfer.
+// (e), (f) the same with `Coupling scheme = implicit` (the elastic force
+// inside the fluid's Newton, the excess mass as semi-implicit).
 #include <ifem/base/statistics.h>
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -253,6 +255,27 @@ main(int argc, char **argv)
                                  true);
   ifem_tests::check_close("semi-implicit gravity: relative momentum error",
                           settle_semi,
+                          0,
+                          1e-9);
+  // implicit: the elastic force at the end of the step inside the fluid's
+  // Newton, the excess mass as semi-implicit (its bookkeeping of the moved
+  // mass); sum_a f_int_a = 0 still, so the balance is the same
+  const double relax_impl = run({{"FSI/Coupling scheme", "implicit"}},
+                                Tensor<1, 2>(),
+                                "implicit relaxation",
+                                true);
+  ifem_tests::check_close("implicit relaxation: relative momentum error",
+                          relax_impl,
+                          0,
+                          1e-9);
+  const double settle_impl = run({{"FSI/Gravity", "0, -1"},
+                                  {"disc/Solid/Initial displacement", "0; 0"},
+                                  {"FSI/Coupling scheme", "implicit"}},
+                                 g,
+                                 "implicit gravity",
+                                 true);
+  ifem_tests::check_close("implicit gravity: relative momentum error",
+                          settle_impl,
                           0,
                           1e-9);
   return ifem_tests::exit_code();
