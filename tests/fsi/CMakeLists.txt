@@ -86,3 +86,45 @@ endforeach()
 # the benchmark's 2.5 x 0.41 channel, conforming.
 ifem_add_test(NAME fsi_turek_hron_mesh SOURCE turek_hron_mesh.cc
   COMPONENTS base)
+# The implicit coupling where the explicit step fails (the stability map in
+# doc/fsi_scenes.md): a stiff disc (shear modulus 1e4, 1000 times the
+# explicit edge; rho_s = 10 rho_f) at dt 0.01 to T = 0.5 stays bounded
+# (no node faster than 2 = twice the lid) ...
+ifem_add_prm_test(NAME fsi_implicit_stiff
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS ${_coarse} --set "disc/Solid/Shear modulus=1e4"
+    --set "disc/Solid/Density=10" --set "Time stepping/Time step=0.01"
+    --set "FSI/Coupling scheme=implicit")
+# ... where explicit and semi-implicit stop in their third step.
+foreach(_scheme explicit semi-implicit)
+  ifem_add_prm_test(NAME fsi_${_scheme}_stiff_fails
+    PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+    ARGS ${_coarse} --set "disc/Solid/Shear modulus=1e4"
+      --set "disc/Solid/Density=10" --set "Time stepping/Time step=0.01"
+      --set "FSI/Coupling scheme=${_scheme}"
+    EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = ${_scheme}")
+endforeach()
+# Turek-Hron FSI1 (prm/turek_hron_fsi1.prm, implicit coupling, Q2 flag),
+# coarse: fluid level 1 (3960 DoFs), dt 0.05 to T = 3. The IFEM flag is
+# as thick as the kernel (doc/fsi_scenes.md): on this mesh its drag is
+# 3x the body-fitted one and the total +41 %, so the band is wide, but it
+# is one that the explicit step (blown up at this dt) or a flag without
+# elasticity (swept away: A_ux ~ 0.1) cannot meet; the run must also be
+# steady (drag changes < 3 % over the last fifth).
+ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
+  COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
+    --set "Mesh/Global refinements=1" --set "Time stepping/Time step=0.05"
+    --set "Time stepping/End time=3" --set "Output/Write fields=false"
+    --set "Output/Output directory=fsi1_coarse"
+    --check drag=14.295:7.5 --check A_ux=0.0227e-3:0.2e-3
+    --check A_uy=0.8209e-3:1.5e-3 --steady drag:0.03)
+# The full-accuracy run (label benchmark; the targets of issue 5: A_uy
+# within 5 %, drag within 2 %). It does not pass yet: the IFEM flag's drag
+# converges at first order in the fluid h near the flag (doc/fsi_scenes.md).
+ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
+  COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
+    --set "Time stepping/Time step=0.02" --set "Time stepping/End time=6"
+    --set "Output/Write fields=false" --set "Output/Output directory=fsi1"
+    --check drag=14.295:0.286 --check A_uy=0.8209e-3:0.041e-3
+    --steady drag:0.005
+  LABELS benchmark TIMEOUT 7200)

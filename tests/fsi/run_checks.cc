@@ -1,0 +1,106 @@
+// Runs an FSI .prm (as build/ifem does, 2d) and checks columns of the last
+// statistics.csv row against published values:
+//   test_fsi_run_checks FILE.prm [--set "Section/entry=value"]...
+//        [--check column=value:tolerance]... [--steady column:tolerance]...
+// --check: |last - value| <= tolerance; --steady: the column changed by at
+// most tolerance (relative to its last value) over the last fifth of the
+// run (a steady state reached, not a transient passing through the band).
+#include <ifem/base/exceptions.h>
+#include <ifem/fsi/fsi_problem.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "../tests.h"
+#include "common.h"
+
+using namespace dealii;
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (argc < 2)
+    {
+      std::cerr << "usage: " << argv[0]
+                << " FILE.prm [--set a=b] [--check c=v:tol] [--steady c:tol]"
+                << std::endl;
+      return 1;
+    }
+  std::vector<std::pair<std::string, std::string>> overrides;
+  std::vector<std::string>                         checks, steady;
+  for (int i = 2; i + 1 < argc; i += 2)
+    {
+      const std::string key = argv[i], value = argv[i + 1];
+      if (key == "--set")
+        {
+          const auto eq = value.find('=');
+          overrides.emplace_back(value.substr(0, eq), value.substr(eq + 1));
+        }
+      else if (key == "--check")
+        checks.push_back(value);
+      else if (key == "--steady")
+        steady.push_back(value);
+    }
+  std::ifstream      in(argv[1]);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string directory;
+  try
+    {
+      ParameterHandler prm;
+      auto             problem
+        = ifem_tests::make_fsi_problem<2>(prm, text.str(), overrides);
+      prm.enter_subsection("Output");
+      directory = prm.get("Output directory");
+      prm.leave_subsection();
+      problem->run();
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "run failed: " << e.what() << std::endl;
+      return 1;
+    }
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    return 0;
+  const auto columns = ifem_tests::read_csv(directory + "/statistics.csv");
+  const auto column  = [&](const std::string &name) {
+    const auto it = columns.find(name);
+    ifem_tests::check("column " + name + " exists", it != columns.end());
+    return it == columns.end() ? std::vector<double>{0.} : it->second;
+  };
+  for (const auto &c : checks)
+    {
+      const auto        eq = c.find('='), colon = c.find(':');
+      const std::string name = c.substr(0, eq);
+      const double      v    = std::stod(c.substr(eq + 1, colon - eq - 1));
+      const double      tol  = std::stod(c.substr(colon + 1));
+      const double      last = column(name).back();
+      std::cout << name << " = " << last << " (published " << v << ", "
+                << 100. * (last - v) / v << " %)" << std::endl;
+      ifem_tests::check_close(name, last, v, tol);
+    }
+  for (const auto &c : steady)
+    {
+      const auto         colon = c.find(':');
+      const std::string  name  = c.substr(0, colon);
+      const double       tol   = std::stod(c.substr(colon + 1));
+      const auto         col   = column(name);
+      const unsigned int from  = col.size() - 1 - (col.size() - 1) / 5;
+      double             lo = col[from], hi = col[from];
+      for (unsigned int i = from; i < col.size(); ++i)
+        {
+          lo = std::min(lo, col[i]);
+          hi = std::max(hi, col[i]);
+        }
+      const double change = (hi - lo) / std::abs(col.back());
+      std::cout << name << " changed by " << change
+                << " (relative) over the last fifth of the run" << std::endl;
+      ifem_tests::check_close(name + " steady", change, 0., tol);
+    }
+  return ifem_tests::exit_code();
+}
