@@ -753,7 +753,8 @@ namespace ifem
                 // evaluation point; zero where h falls back to the diameter.
                 Tensor<1, dim> dtau_du, dtau_c_du;
                 using TD      = NavierStokesParameters::TauDerivative;
-                const TD mode = params.tau_derivative != TD::automatic
+                const TD mode = freeze_tau ? TD::none
+                                : params.tau_derivative != TD::automatic
                                   ? params.tau_derivative
                                   : (transient ? TD::magnitude : TD::full);
                 if (assemble_matrix && stabilization_point == nullptr
@@ -1096,7 +1097,7 @@ namespace ifem
                     "data, or more Nonlinear solver/Max iterations.";
               throw SolverFailure(os.str());
             }
-          if (info.newton_iterations > 0 && need_jacobian)
+          if (info.newton_iterations > 0 && need_jacobian && !fresh)
             {
               assemble(solution, true, stab);
               fresh          = true;
@@ -1147,6 +1148,27 @@ namespace ifem
                       new_residual = system_rhs.l2_norm();
                     }
                 }
+              else if (fresh_jacobian && !freeze_tau
+                       && params.tau_derivative
+                            != NavierStokesParameters::TauDerivative::none)
+                {
+                  // Far from the solution the d tau / d u terms can spoil
+                  // the direction: through the flow-direction length
+                  // h = 2|u| / sum |u.grad N|, tau and its derivative vary
+                  // like 1/|u|^2 where the flow starts from rest. One step
+                  // with tau frozen (a Picard step in tau), then the exact
+                  // Jacobian again.
+                  freeze_tau = true;
+                  assemble(solution, true, stab);
+                  fresh          = true;
+                  jacobian_valid = true;
+                  if (params.verbose)
+                    pcout << "    Newton " << info.newton_iterations + 1
+                          << ": no descent with d tau/du, one step with tau "
+                             "frozen"
+                          << std::endl;
+                  continue;
+                }
               else if (fresh_jacobian)
                 {
                   std::ostringstream os;
@@ -1178,9 +1200,10 @@ namespace ifem
               need_jacobian
                 = alpha < 1. || new_residual > params.jacobian_reuse * residual;
             }
-          present  = trial;
-          solution = present;
-          residual = new_residual;
+          freeze_tau = false;
+          present    = trial;
+          solution   = present;
+          residual   = new_residual;
           if (params.verbose)
             pcout << "    Newton " << info.newton_iterations << ": residual "
                   << residual << ", step " << alpha << std::endl;

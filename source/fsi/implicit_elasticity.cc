@@ -111,7 +111,6 @@ namespace ifem
       FullMatrix<double> K_e, KW;
       for (auto &s : solids)
         {
-          const auto &dh = s.solid->get_dof_handler();
           for (const auto &cd : s.cells)
             {
               if (cd.fluid_dofs.empty())

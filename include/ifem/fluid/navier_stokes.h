@@ -443,8 +443,11 @@ namespace ifem
       std::unique_ptr<SolverControl>                      direct_control;
       std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
       std::unique_ptr<TrilinosWrappers::PreconditionBase> preconditioner;
-      bool                          jacobian_valid = false;
-      std::array<double, 4>         jacobian_bdf   = {{0., 0., 0., 0.}};
+      bool jacobian_valid = false;
+      /** Set by newton() for one step whose exact Jacobian (with the d
+       *  tau / d u terms) gave no descent: assemble() then leaves them out. */
+      bool                          freeze_tau   = false;
+      std::array<double, 4>         jacobian_bdf = {{0., 0., 0., 0.}};
       TrilinosWrappers::MPI::Vector system_rhs;
       TrilinosWrappers::MPI::Vector solution;       // ghosted
       TrilinosWrappers::MPI::Vector old_solution;   // ghosted, u^n
