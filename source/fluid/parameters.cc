@@ -6,6 +6,8 @@
 
 #include <set>
 
+#include <Amesos.h>
+
 namespace ifem
 {
   namespace fluid
@@ -436,7 +438,13 @@ namespace ifem
       gmres_restart         = prm.get_integer("GMRES restart");
       ilu_fill              = prm.get_integer("ILU fill");
       direct_solver_type    = prm.get("Direct solver");
-      verbose               = prm.get_bool("Verbose");
+      // The Selection lists what Amesos can offer; which solvers this
+      // Trilinos was built with is known only at run time.
+      if (!Amesos().Query(direct_solver_type))
+        throw InputError("Linear solver/Direct solver = " + direct_solver_type
+                         + ": this Trilinos has no such Amesos solver "
+                           "(Amesos_Klu is always there)");
+      verbose = prm.get_bool("Verbose");
       prm.leave_subsection();
     }
   } // namespace fluid

@@ -25,6 +25,8 @@
 #include <limits>
 #include <sstream>
 
+#include <Amesos.h>
+
 namespace ifem
 {
   namespace solid
@@ -368,7 +370,12 @@ namespace ifem
       newton_abs_tol     = prm.get_double("Newton absolute tolerance");
       linear_solver      = prm.get("Linear solver");
       direct_solver_type = prm.get("Direct solver type");
-      linear_tol         = prm.get_double("Linear tolerance");
+      if (!Amesos().Query(direct_solver_type))
+        throw InputError("Solid/Solver/Direct solver type = "
+                         + direct_solver_type
+                         + ": this Trilinos has no such Amesos solver "
+                           "(Amesos_Klu is always there)");
+      linear_tol = prm.get_double("Linear tolerance");
       prm.leave_subsection();
       prm.leave_subsection();
 

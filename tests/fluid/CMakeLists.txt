@@ -37,6 +37,11 @@ ifem_add_prm_test(NAME fluid_bad_velocity_function PRM ${CMAKE_SOURCE_DIR}/prm/c
 ifem_add_prm_test(NAME fluid_bad_boundary_id PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
   ARGS --set "Boundary conditions/Boundary condition 1/Boundary ids=7"
   EXPECT_FAILURE "Boundary condition 1/Boundary ids: the mesh has no boundary id 7")
+# Debian's Trilinos 13.2 has no Umfpack in Amesos: the Selection allows it,
+# the run must stop at parse time naming the entry (not a deal.II assertion).
+ifem_add_prm_test(NAME fluid_bad_direct_solver PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Linear solver/Direct solver=Amesos_Umfpack"
+  EXPECT_FAILURE "Linear solver/Direct solver = Amesos_Umfpack")
 ifem_add_prm_test(NAME fluid_bad_entry PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_entry.prm
   EXPECT_FAILURE "Viscosty")
 # DFG 2D-1 on a coarser mesh (level 3 without the cylinder box): FEATFLOW
