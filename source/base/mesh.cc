@@ -235,30 +235,39 @@ namespace ifem
   void
   create_mesh(Triangulation<dim> &tria, const MeshParameters &params)
   {
+    // The two channel generators take channel_with_cylinder's arguments.
+    const auto channel_arguments = [&params](const std::string &name) {
+      std::vector<double> a = {0.03, 2., 2.};
+      if (!params.grid_arguments.empty())
+        try
+          {
+            a = Utilities::string_to_double(
+              Utilities::split_string_list(params.grid_arguments, ':'));
+            if (a.size() != 3 || a[0] <= 0 || a[1] < 1 || a[2] <= 0)
+              throw std::invalid_argument("");
+          }
+        catch (const std::exception &)
+          {
+            throw InputError("Mesh/Grid arguments = '" + params.grid_arguments
+                             + "': " + name
+                             + " takes 'shell region width : number of "
+                               "shells : skewness' (e.g. 0.03 : 2 : 2.0)");
+          }
+      return a;
+    };
+    const auto wrong_dimension = [](const std::string &name, const int d) {
+      return InputError("Mesh/Grid generator = " + name + " is a "
+                        + std::to_string(d) + "d mesh; this is a "
+                        + std::to_string(dim) + "d problem");
+    };
+
     if (params.grid_generator == "turek_hron_channel")
       {
         if constexpr (dim != 2)
-          throw InputError("Mesh/Grid generator = turek_hron_channel is a 2d "
-                           "mesh; this is a "
-                           + std::to_string(dim) + "d problem");
+          throw wrong_dimension("turek_hron_channel", 2);
         else
           {
-            std::vector<double> a = {0.03, 2., 2.};
-            if (!params.grid_arguments.empty())
-              try
-                {
-                  a = Utilities::string_to_double(
-                    Utilities::split_string_list(params.grid_arguments, ':'));
-                  if (a.size() != 3 || a[0] <= 0 || a[1] < 1 || a[2] <= 0)
-                    throw std::invalid_argument("");
-                }
-              catch (const std::exception &)
-                {
-                  throw InputError(
-                    "Mesh/Grid arguments = '" + params.grid_arguments
-                    + "': turek_hron_channel takes 'shell region width : "
-                      "number of shells : skewness' (e.g. 0.03 : 2 : 2.0)");
-                }
+            const auto a = channel_arguments("turek_hron_channel");
             turek_hron_channel(tria,
                                a[0],
                                static_cast<unsigned int>(a[1]),
@@ -268,27 +277,10 @@ namespace ifem
     else if (params.grid_generator == "dfg_3d_channel")
       {
         if constexpr (dim != 3)
-          throw InputError("Mesh/Grid generator = dfg_3d_channel is a 3d "
-                           "mesh; this is a "
-                           + std::to_string(dim) + "d problem");
+          throw wrong_dimension("dfg_3d_channel", 3);
         else
           {
-            std::vector<double> a = {0.03, 2., 2.};
-            if (!params.grid_arguments.empty())
-              try
-                {
-                  a = Utilities::string_to_double(
-                    Utilities::split_string_list(params.grid_arguments, ':'));
-                  if (a.size() != 3 || a[0] <= 0 || a[1] < 1 || a[2] <= 0)
-                    throw std::invalid_argument("");
-                }
-              catch (const std::exception &)
-                {
-                  throw InputError(
-                    "Mesh/Grid arguments = '" + params.grid_arguments
-                    + "': dfg_3d_channel takes 'shell region width : number "
-                      "of shells : skewness' (e.g. 0.03 : 2 : 2.0)");
-                }
+            const auto a = channel_arguments("dfg_3d_channel");
             dfg_3d_channel(tria, a[0], static_cast<unsigned int>(a[1]), a[2]);
           }
       }
