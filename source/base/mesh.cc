@@ -102,6 +102,69 @@ namespace ifem
       }
   }
 
+  /**
+   * The 2d channel merged with a block [x0, x1] x [0, 0.41] of @p x_steps
+   * columns that joins it at x = @p join_x (x0 or x1), with the channel's
+   * vertex heights on that line: the result is conforming.
+   */
+  void
+  add_block_to_channel(const Triangulation<2>    &channel,
+                       const double               x0,
+                       const double               x1,
+                       const double               join_x,
+                       const std::vector<double> &x_steps,
+                       Triangulation<2>          &result)
+  {
+    std::vector<double> ys;
+    for (const auto &v : channel.get_vertices())
+      if (std::abs(v[0] - join_x) < 1e-12)
+        ys.push_back(v[1]);
+    std::sort(ys.begin(), ys.end());
+    std::vector<std::vector<double>> steps(2);
+    steps[0] = x_steps;
+    for (unsigned int i = 1; i < ys.size(); ++i)
+      steps[1].push_back(ys[i] - ys[i - 1]);
+    Triangulation<2> block;
+    GridGenerator::subdivided_hyper_rectangle(block,
+                                              steps,
+                                              Point<2>(x0, 0.),
+                                              Point<2>(x1, 0.41));
+    // The block comes first when it lies upstream, so that the cells keep
+    // the order (and a checkpoint its meaning) of the earlier versions.
+    if (join_x == x1)
+      GridGenerator::merge_triangulations(block, channel, result, 1e-12, true);
+    else
+      GridGenerator::merge_triangulations(channel, block, result, 1e-12, true);
+  }
+
+  /**
+   * channel_with_cylinder's colorize ids on a 2.5 long channel of height
+   * 0.41 (and depth 0.41 in 3d): 0 inflow (x = 0), 1 outflow (x = 2.5), 2
+   * the cylinder round @p axis (radius 0.05), 3 the walls.
+   */
+  template <int dim>
+  void
+  set_channel_boundary_ids(Triangulation<dim> &tria, const Point<2> &axis)
+  {
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const Point<dim> c    = face->center();
+            bool             wall = c[1] < 1e-10 || c[1] > 0.41 - 1e-10;
+            if (dim == 3)
+              wall = wall || c[dim - 1] < 1e-10 || c[dim - 1] > 0.41 - 1e-10;
+            if (c[0] < 1e-10)
+              face->set_boundary_id(0);
+            else if (c[0] > 2.5 - 1e-10)
+              face->set_boundary_id(1);
+            else if (!wall && std::hypot(c[0] - axis[0], c[1] - axis[1]) < 0.06)
+              face->set_boundary_id(2);
+            else
+              face->set_boundary_id(3);
+          }
+  }
+
   void
   dfg_3d_channel(Triangulation<3>  &tria,
                  const double       shell_region_width,
@@ -109,9 +172,8 @@ namespace ifem
                  const double       skewness)
   {
     // deal.II's 2d DFG channel [0, 2.2] x [0, 0.41] with the cylinder at
-    // (0.2, 0.2), moved by 0.3 in x, and an inlet block [0, 0.3] x [0, 0.41]
-    // whose vertices on x = 0.3 are those of the channel, merged: the
-    // benchmark's 2.5 long channel with the cylinder axis at x = 0.5.
+    // (0.2, 0.2), moved by 0.3 in x, and an inlet block [0, 0.3] x [0, 0.41]:
+    // the benchmark's 2.5 long channel with the cylinder axis at x = 0.5.
     Triangulation<2> channel;
     GridGenerator::channel_with_cylinder(channel,
                                          shell_region_width,
@@ -119,22 +181,8 @@ namespace ifem
                                          skewness,
                                          false);
     GridTools::shift(Point<2>(0.3, 0.), channel);
-    std::vector<double> ys;
-    for (const auto &v : channel.get_vertices())
-      if (std::abs(v[0] - 0.3) < 1e-12)
-        ys.push_back(v[1]);
-    std::sort(ys.begin(), ys.end());
-    std::vector<std::vector<double>> steps(2);
-    steps[0] = {0.15, 0.15};
-    for (unsigned int i = 1; i < ys.size(); ++i)
-      steps[1].push_back(ys[i] - ys[i - 1]);
-    Triangulation<2> inlet;
-    GridGenerator::subdivided_hyper_rectangle(inlet,
-                                              steps,
-                                              Point<2>(0., 0.),
-                                              Point<2>(0.3, 0.41));
     Triangulation<2> merged;
-    GridGenerator::merge_triangulations(inlet, channel, merged, 1e-12, true);
+    add_block_to_channel(channel, 0., 0.3, 0.3, {0.15, 0.15}, merged);
 
     // Four cell layers over the height 0.41, as deal.II's 3d channel; the
     // cell and face manifold ids (0: the cylinder, 1: the transfinite
@@ -146,26 +194,7 @@ namespace ifem
     TransfiniteInterpolationManifold<3> tfi;
     tfi.initialize(tria);
     tria.set_manifold(1, tfi);
-
-    // Boundary ids as channel_with_cylinder's colorize: 0 inflow (x = 0),
-    // 1 outflow (x = 2.5), 2 cylinder, 3 walls (y and z = 0, 0.41).
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const auto &face : cell->face_iterators())
-        if (face->at_boundary())
-          {
-            const Point<3> c = face->center();
-            if (c[0] < 1e-10)
-              face->set_boundary_id(0);
-            else if (c[0] > 2.5 - 1e-10)
-              face->set_boundary_id(1);
-            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10 || c[2] < 1e-10
-                     || c[2] > 0.41 - 1e-10)
-              face->set_boundary_id(3);
-            else if (std::hypot(c[0] - 0.5, c[1] - 0.2) < 0.06)
-              face->set_boundary_id(2);
-            else
-              face->set_boundary_id(3);
-          }
+    set_channel_boundary_ids(tria, Point<2>(0.5, 0.2));
   }
 
   void
@@ -175,60 +204,35 @@ namespace ifem
                      const double       skewness)
   {
     // deal.II's DFG channel [0, 2.2] x [0, 0.41] (cylinder at (0.2, 0.2),
-    // as in the benchmark) and an outlet block [2.2, 2.5] x [0, 0.41] whose
-    // vertices on x = 2.2 are the channel's, merged: conforming, with cells
-    // of the channel's outflow size.
+    // as in the benchmark) and an outlet block [2.2, 2.5] x [0, 0.41] with
+    // cells of the channel's outflow width.
     Triangulation<2> channel;
     GridGenerator::channel_with_cylinder(channel,
                                          shell_region_width,
                                          n_shells,
                                          skewness,
                                          false);
-    std::vector<double> ys, xs;
+    std::vector<double> xs;
     for (const auto &v : channel.get_vertices())
-      {
-        if (std::abs(v[0] - 2.2) < 1e-12)
-          ys.push_back(v[1]);
-        if (std::abs(v[1]) < 1e-12)
-          xs.push_back(v[0]);
-      }
-    std::sort(ys.begin(), ys.end());
+      if (std::abs(v[1]) < 1e-12)
+        xs.push_back(v[0]);
     std::sort(xs.begin(), xs.end());
     const double       last_width = xs.back() - xs[xs.size() - 2];
     const unsigned int n_x
       = std::max(1, static_cast<int>(std::round(0.3 / last_width)));
-    std::vector<std::vector<double>> steps(2);
-    steps[0].assign(n_x, 0.3 / n_x);
-    for (unsigned int i = 1; i < ys.size(); ++i)
-      steps[1].push_back(ys[i] - ys[i - 1]);
-    Triangulation<2> outlet;
-    GridGenerator::subdivided_hyper_rectangle(outlet,
-                                              steps,
-                                              Point<2>(2.2, 0.),
-                                              Point<2>(2.5, 0.41));
     // the manifold ids of the channel (0: the cylinder faces, 1: the
     // transfinite cells around it) come along
-    GridGenerator::merge_triangulations(channel, outlet, tria, 1e-12, true);
+    add_block_to_channel(channel,
+                         2.2,
+                         2.5,
+                         2.2,
+                         std::vector<double>(n_x, 0.3 / n_x),
+                         tria);
     tria.set_manifold(0, PolarManifold<2>(Point<2>(0.2, 0.2)));
     TransfiniteInterpolationManifold<2> tfi;
     tfi.initialize(tria);
     tria.set_manifold(1, tfi);
-    // channel_with_cylinder's colorize ids: 0 inflow (x = 0), 1 outflow
-    // (x = 2.5), 2 cylinder, 3 walls (y = 0, 0.41)
-    for (const auto &cell : tria.active_cell_iterators())
-      for (const auto &face : cell->face_iterators())
-        if (face->at_boundary())
-          {
-            const Point<2> c = face->center();
-            if (c[0] < 1e-10)
-              face->set_boundary_id(0);
-            else if (c[0] > 2.5 - 1e-10)
-              face->set_boundary_id(1);
-            else if (c[1] < 1e-10 || c[1] > 0.41 - 1e-10)
-              face->set_boundary_id(3);
-            else
-              face->set_boundary_id(2);
-          }
+    set_channel_boundary_ids(tria, Point<2>(0.2, 0.2));
   }
 
   template <int dim>
