@@ -33,6 +33,7 @@
 #include <sstream>
 
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
@@ -64,20 +65,14 @@ namespace
   ifem::fluid::Monitors<3>
   make_monitors(const std::string &method)
   {
-    ParameterHandler prm;
-    ifem::fluid::Monitors<3>::declare_parameters(prm);
-    prm.enter_subsection("Monitors");
-    prm.set("Force boundary ids", "2");
-    prm.set("Force method", method);
-    prm.set("Reference velocity", "0.2");
-    prm.set("Reference area", "0.041");
-    prm.set("Pressure difference points", "0.3,0.7,0.4 ; 1.7,0.2,0.9");
-    prm.set("Point probes", "q: 0.3,0.7,0.4; vertex: 1,0.5,0.5");
-    prm.set("Line probes", "across: 1.1,0,0.3 : 1.1,1,0.3 : 6");
-    prm.leave_subsection();
-    ifem::fluid::Monitors<3> monitors;
-    monitors.parse_parameters(prm);
-    return monitors;
+    return ifem_tests::make_monitors<3>(
+      {{"Force boundary ids", "2"},
+       {"Force method", method},
+       {"Reference velocity", "0.2"},
+       {"Reference area", "0.041"},
+       {"Pressure difference points", "0.3,0.7,0.4 ; 1.7,0.2,0.9"},
+       {"Point probes", "q: 0.3,0.7,0.4; vertex: 1,0.5,0.5"},
+       {"Line probes", "across: 1.1,0,0.3 : 1.1,1,0.3 : 6"}});
   }
 } // namespace
 
@@ -126,15 +121,8 @@ main(int argc, char **argv)
                                             MPI_COMM_WORLD)
                           > 0);
 
-      IndexSet relevant;
-      DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-      TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
-                                          MPI_COMM_WORLD);
-      VectorTools::interpolate(mapping, dof_handler, field, owned);
-      TrilinosWrappers::MPI::Vector solution(dof_handler.locally_owned_dofs(),
-                                             relevant,
-                                             MPI_COMM_WORLD);
-      solution = owned;
+      const auto solution
+        = ifem_tests::interpolate_ghosted(mapping, dof_handler, field);
 
       const std::string at     = " (h = " + std::to_string(h) + ")";
       const double      drag_h = 4. * mu * U * L * W * (H - h) / (H * H);

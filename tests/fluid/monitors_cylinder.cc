@@ -35,6 +35,7 @@
 #include <iostream>
 
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
@@ -47,19 +48,14 @@ main(int argc, char **argv)
   std::ostream &out = root ? std::cout : null_stream;
   out << std::setprecision(10);
 
-  const double     L = 2.2, G = 0.8, r = 0.05, rho = 1, mu = 1e-3;
-  const Point<2>   center(0.2, 0.2);
-  ParameterHandler prm;
-  ifem::fluid::Monitors<2>::declare_parameters(prm);
-  prm.enter_subsection("Monitors");
-  prm.set("Force boundary ids", "2");
-  prm.set("Force method", "surface");
-  prm.set("Reference velocity", "0.2");
-  prm.set("Reference length", "0.1");
-  prm.set("Pressure difference points", "0.15,0.2 ; 0.25,0.2");
-  prm.leave_subsection();
-  ifem::fluid::Monitors<2> monitors;
-  monitors.parse_parameters(prm);
+  const double   L = 2.2, G = 0.8, r = 0.05, rho = 1, mu = 1e-3;
+  const Point<2> center(0.2, 0.2);
+  const auto     monitors = ifem_tests::make_monitors<2>(
+    {{"Force boundary ids", "2"},
+         {"Force method", "surface"},
+         {"Reference velocity", "0.2"},
+         {"Reference length", "0.1"},
+         {"Pressure difference points", "0.15,0.2 ; 0.25,0.2"}});
 
   const FunctionFromFunctionObjects<2> field(
     {[](const Point<2> &) { return 0.; },
@@ -83,16 +79,8 @@ main(int argc, char **argv)
           DoFHandler<2>     dof_handler(tria);
           dof_handler.distribute_dofs(fe);
           const MappingQ<2> mapping(degree);
-          IndexSet          relevant;
-          DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-          TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
-                                              MPI_COMM_WORLD);
-          VectorTools::interpolate(mapping, dof_handler, field, owned);
-          TrilinosWrappers::MPI::Vector solution(
-            dof_handler.locally_owned_dofs(),
-            relevant,
-            MPI_COMM_WORLD);
-          solution = owned;
+          const auto        solution
+            = ifem_tests::interpolate_ghosted(mapping, dof_handler, field);
 
           // oint p_h n ds over the mapped boundary, by hand
           Tensor<1, 2> expected;

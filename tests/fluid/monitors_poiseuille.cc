@@ -57,6 +57,7 @@
 #include <sstream>
 
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
@@ -89,40 +90,17 @@ namespace
     return G * (L - x[0]);
   }
 
-  TrilinosWrappers::MPI::Vector
-  interpolate(const Mapping<2>    &mapping,
-              const DoFHandler<2> &dof_handler,
-              const Function<2>   &function)
-  {
-    IndexSet relevant;
-    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
-    TrilinosWrappers::MPI::Vector owned(dof_handler.locally_owned_dofs(),
-                                        MPI_COMM_WORLD);
-    VectorTools::interpolate(mapping, dof_handler, function, owned);
-    TrilinosWrappers::MPI::Vector ghosted(dof_handler.locally_owned_dofs(),
-                                          relevant,
-                                          MPI_COMM_WORLD);
-    ghosted = owned;
-    return ghosted;
-  }
-
   ifem::fluid::Monitors<2>
   make_monitors(const std::string &method)
   {
-    ParameterHandler prm;
-    ifem::fluid::Monitors<2>::declare_parameters(prm);
-    prm.enter_subsection("Monitors");
-    prm.set("Force boundary ids", "2");
-    prm.set("Force method", method);
-    prm.set("Reference velocity", "1");
-    prm.set("Reference length", "0.1");
-    prm.set("Pressure difference points", "0.3,0.7 ; 1.7,0.2");
-    prm.set("Point probes", "a: 0.3,0.7; mid: 1,0.5 ; corner: 2,1");
-    prm.set("Line probes", "vertical: 1,0 : 1,1 : 11");
-    prm.leave_subsection();
-    ifem::fluid::Monitors<2> monitors;
-    monitors.parse_parameters(prm);
-    return monitors;
+    return ifem_tests::make_monitors<2>(
+      {{"Force boundary ids", "2"},
+       {"Force method", method},
+       {"Reference velocity", "1"},
+       {"Reference length", "0.1"},
+       {"Pressure difference points", "0.3,0.7 ; 1.7,0.2"},
+       {"Point probes", "a: 0.3,0.7; mid: 1,0.5 ; corner: 2,1"},
+       {"Line probes", "vertical: 1,0 : 1,1 : 11"}});
   }
 } // namespace
 
@@ -180,8 +158,10 @@ main(int argc, char **argv)
                                             MPI_COMM_WORLD)
                           > 0);
 
-      const auto solution  = interpolate(mapping, dof_handler, poiseuille);
-      const auto dudt      = interpolate(mapping, dof_handler, acceleration);
+      const auto solution
+        = ifem_tests::interpolate_ghosted(mapping, dof_handler, poiseuille);
+      const auto dudt
+        = ifem_tests::interpolate_ghosted(mapping, dof_handler, acceleration);
       const std::string at = " (h = " + std::to_string(h) + ")";
 
       // Poiseuille, steady
@@ -270,7 +250,7 @@ main(int argc, char **argv)
 
       // stagnation flow: the convective term
       const auto stagnation_solution
-        = interpolate(mapping, dof_handler, stagnation);
+        = ifem_tests::interpolate_ghosted(mapping, dof_handler, stagnation);
       variational.evaluate(mapping,
                            dof_handler,
                            stagnation_solution,
@@ -377,7 +357,8 @@ main(int argc, char **argv)
     dof_handler.distribute_dofs(fe);
     const MappingQ<2> mapping(2);
     ifem_tests::check("the mesh has hanging nodes", tria.has_hanging_nodes());
-    const auto solution = interpolate(mapping, dof_handler, couette);
+    const auto solution
+      = ifem_tests::interpolate_ghosted(mapping, dof_handler, couette);
     // the heights of the corner cells at the inlet and the outlet
     double h_in = 0, h_out = 0;
     for (const auto &cell : tria.active_cell_iterators())
@@ -428,12 +409,14 @@ main(int argc, char **argv)
     // of evaluate() must be dropped (refinement renumbers the cells)
     tria.refine_global(1);
     dof_handler.distribute_dofs(fe);
-    const auto finer = interpolate(mapping, dof_handler, couette);
+    const auto finer
+      = ifem_tests::interpolate_ghosted(mapping, dof_handler, couette);
     const FunctionFromFunctionObjects<2> shifted(
       {[&](const Point<2> &x) { return gamma * x[1] + x[0] * x[0]; },
        [](const Point<2> &) { return 0.; },
        [&](const Point<2> &) { return p0; }});
-    const auto shifted_solution = interpolate(mapping, dof_handler, shifted);
+    const auto shifted_solution
+      = ifem_tests::interpolate_ghosted(mapping, dof_handler, shifted);
     variational.evaluate(mapping, dof_handler, finer, nullptr, rho, mu, stats);
     stats.end_row();
     ifem_tests::check_close("Couette a_u after refinement",
