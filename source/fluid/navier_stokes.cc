@@ -4,6 +4,7 @@
 #include <ifem/fluid/stabilization.h>
 
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/distributed/solution_transfer.h>
@@ -217,8 +218,12 @@ namespace ifem
 
       make_constraints(current_time);
 
-      // The DoF numbering changes: a coupling term's groups are stale.
+      // The DoF numbering changes: a coupling term's groups are stale. The
+      // solvers of the old matrix go before it (see
+      // update_coupling_sparsity()).
       coupling_term.reset();
+      direct_solver.reset();
+      preconditioner.reset();
       make_sparsity_pattern();
       system_rhs.reinit(owned_dofs, comm);
       solution.reinit(owned_dofs, relevant_dofs, comm);
@@ -239,6 +244,7 @@ namespace ifem
     {
       if (!coupling_term)
         {
+          pattern_groups.clear();
           coupling_constraints.clear();
           coupling_state.clear();
           DynamicSparsityPattern dsp(relevant_dofs);
@@ -256,33 +262,13 @@ namespace ifem
 
       // 1. The groups of all ranks, on every rank: a block may be returned
       //    by any rank, which then writes into the rows of its DoFs.
-      std::vector<types::global_dof_index> flat;
-      for (const auto &g : coupling_term->coupling_groups())
-        {
-          flat.push_back(g.size());
-          for (const auto i : g)
-            {
-              AssertThrow(i < dof_handler.n_dofs(),
-                          ExcMessage("CouplingTerm::coupling_groups: DoF "
-                                     + std::to_string(i) + " >= n_dofs "
-                                     + std::to_string(dof_handler.n_dofs())));
-              flat.push_back(i);
-            }
-        }
-      const auto all_flat = Utilities::MPI::all_gather(comm, flat);
-      std::vector<std::vector<types::global_dof_index>> groups;
+      const std::vector<std::vector<types::global_dof_index>> groups
+        = gather_coupling_groups(*coupling_term);
       IndexSet group_dofs(dof_handler.n_dofs());
-      for (const auto &f : all_flat)
-        for (std::size_t k = 0; k < f.size(); k += 1 + f[k])
-          {
-            groups.emplace_back(f.begin() + k + 1, f.begin() + k + 1 + f[k]);
-            std::vector<types::global_dof_index> sorted = groups.back();
-            std::sort(sorted.begin(), sorted.end());
-            sorted.erase(std::unique(sorted.begin(), sorted.end()),
-                         sorted.end());
-            group_dofs.add_indices(sorted.begin(), sorted.end());
-          }
+      for (const auto &g : groups)
+        group_dofs.add_indices(g.begin(), g.end());
       group_dofs.compress();
+      pattern_groups = groups;
 
       // 2. The zero constraints of the group DoFs that are not locally
       //    relevant come from their owners (who know them completely):
@@ -361,8 +347,67 @@ namespace ifem
     {
       if (!term && !coupling_term)
         return;
+      if (params.jacobian_reuse > 0. && params.jacobian_reuse_over_coupling)
+        {
+          // A lagged Jacobian: the pattern (a superset is harmless: its
+          // extra entries stay zero), the matrix and its factorization are
+          // kept when the new groups fit the pattern's.
+          if (!term)
+            {
+              coupling_term.reset();
+              return;
+            }
+          if (!pattern_groups.empty())
+            {
+              const auto groups = gather_coupling_groups(*term);
+              bool       fit    = groups.size() == pattern_groups.size();
+              for (std::size_t k = 0; fit && k < groups.size(); ++k)
+                fit = std::includes(pattern_groups[k].begin(),
+                                    pattern_groups[k].end(),
+                                    groups[k].begin(),
+                                    groups[k].end());
+              // (every rank has all groups: the same decision everywhere)
+              if (fit)
+                {
+                  coupling_term = term;
+                  return;
+                }
+            }
+        }
       coupling_term = term;
       update_coupling_sparsity();
+    }
+
+    template <int dim>
+    std::vector<std::vector<types::global_dof_index>>
+    NavierStokes<dim>::gather_coupling_groups(
+      const CouplingTerm<dim> &term) const
+    {
+      std::vector<types::global_dof_index> flat;
+      for (const auto &g : term.coupling_groups())
+        {
+          flat.push_back(g.size());
+          for (const auto i : g)
+            {
+              AssertThrow(i < dof_handler.n_dofs(),
+                          ExcMessage("CouplingTerm::coupling_groups: DoF "
+                                     + std::to_string(i) + " >= n_dofs "
+                                     + std::to_string(dof_handler.n_dofs())));
+              flat.push_back(i);
+            }
+        }
+      const auto all_flat = Utilities::MPI::all_gather(comm, flat);
+      std::vector<std::vector<types::global_dof_index>> groups;
+      for (const auto &f : all_flat)
+        for (std::size_t k = 0; k < f.size(); k += 1 + f[k])
+          {
+            groups.emplace_back(f.begin() + k + 1, f.begin() + k + 1 + f[k]);
+            auto &sorted = groups.back();
+            std::sort(sorted.begin(), sorted.end());
+            sorted.erase(std::unique(sorted.begin(), sorted.end()),
+                         sorted.end());
+          }
+      return groups;
     }
 
     template <int dim>
@@ -370,12 +415,13 @@ namespace ifem
     NavierStokes<dim>::update_coupling_sparsity()
     {
       TimerOutput::Scope scope(timer, "setup");
-      make_sparsity_pattern();
       // A new matrix: the kept factorization or preconditioner belongs to
-      // the old one.
+      // the old one. Released first: Amesos_Mumps' destructor touches the
+      // matrix it factored (a segmentation fault after reinit()).
       jacobian_valid = false;
       direct_solver.reset();
       preconditioner.reset();
+      make_sparsity_pattern();
     }
 
     template <int dim>
@@ -605,6 +651,7 @@ namespace ifem
       TimerOutput::Scope scope(timer,
                                assemble_matrix ? "assemble Jacobian"
                                                : "assemble residual");
+      Timer              assembly_timer;
       if (assemble_matrix)
         {
           system_matrix = 0;
@@ -953,11 +1000,15 @@ namespace ifem
             }
         }
 
+      const double cells_time = assembly_timer.wall_time();
       if (coupling_term)
         assemble_coupling_term(evaluation_point, assemble_matrix);
 
       if (assemble_matrix)
         system_matrix.compress(VectorOperation::add);
+      if (params.verbose && assemble_matrix)
+        pcout << "    assembly: cells " << cells_time << " s, coupling "
+              << assembly_timer.wall_time() - cells_time << " s" << std::endl;
       system_rhs.compress(VectorOperation::add);
       if (has_external_force)
         system_rhs += external_force;
@@ -986,9 +1037,19 @@ namespace ifem
               direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
                 *direct_control,
                 data);
+              Timer factorization;
               direct_solver->initialize(system_matrix);
+              if (params.verbose)
+                pcout << "    direct: " << system_matrix.m() << " rows, nnz "
+                      << system_matrix.n_nonzero_elements()
+                      << ", factorization " << factorization.wall_time() << " s"
+                      << std::endl;
             }
+          Timer substitution;
           direct_solver->solve(update, rhs);
+          if (params.verbose)
+            pcout << "    direct: solve " << substitution.wall_time() << " s"
+                  << std::endl;
           return 0;
         }
 
@@ -1531,8 +1592,10 @@ namespace ifem
       extra_mass = m;
       zero_pressure_entries(dof_handler, owned_dofs, extra_mass);
       has_extra_mass = extra_mass.linfty_norm() != 0.;
-      // The Jacobian contains the extra mass.
-      jacobian_valid = false;
+      // The Jacobian contains the extra mass (a lagged one may do, see
+      // `Jacobian reuse over coupling`).
+      if (!(params.jacobian_reuse > 0. && params.jacobian_reuse_over_coupling))
+        jacobian_valid = false;
     }
 
     template <int dim>

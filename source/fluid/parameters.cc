@@ -207,6 +207,19 @@ namespace ifem
         "residual at least by the factor r (and the step needs no line "
         "search); a new one when not, when the BDF coefficients change, or "
         "after a mesh change.");
+      prm.declare_entry(
+        "Jacobian reuse over coupling",
+        "false",
+        Patterns::Bool(),
+        "With Jacobian reuse > 0: a kept Jacobian (and its factorization or "
+        "preconditioner) also survives a new coupling term whose groups lie "
+        "inside those of the kept sparsity pattern (removing the term keeps "
+        "pattern and Jacobian) and a new extra mass, i.e. it may come from "
+        "an earlier time step's coupling (FSI/Coupling scheme = implicit). "
+        "The residual always has the current term; the contraction test of "
+        "Jacobian reuse decides when a new Jacobian is assembled. For a "
+        "nearly static coupling (Turek-Hron FSI1) the lagged Jacobian saves "
+        "the factorization of every step.");
       prm.leave_subsection();
 
       prm.enter_subsection("Linear solver");
@@ -426,6 +439,8 @@ namespace ifem
       jacobian_reuse            = prm.get_double("Jacobian reuse");
       if (jacobian_reuse >= 1.)
         throw InputError("Nonlinear solver/Jacobian reuse must be below 1");
+      jacobian_reuse_over_coupling
+        = prm.get_bool("Jacobian reuse over coupling");
       prm.leave_subsection();
 
       prm.enter_subsection("Linear solver");

@@ -118,6 +118,14 @@ ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
     --set "Output/Output directory=fsi1_coarse"
     --check drag=14.295:7.5 --check A_ux=0.0227e-3:0.2e-3
     --check A_uy=0.8209e-3:1.5e-3 --steady drag:0.03)
+# A lagged Jacobian kept across the implicit coupling's new elastic term
+# (Jacobian reuse over coupling) with MUMPS gives the solution of a fresh
+# Jacobian with KLU (FSI1, level 1, 10 steps); 1 and 2 ranks print the same.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_solver_lagged_jacobian SOURCE solver_lagged_jacobian.cc
+    COMPONENTS fsi MPI ${_np} ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
+    NUMDIFF_REL 1e-5)
+endforeach()
 # The full-accuracy run (label benchmark; the targets of issue 5: A_uy
 # within 5 %, drag within 2 %). It does not pass yet: the IFEM flag's drag
 # converges at first order in the fluid h near the flag (doc/fsi_scenes.md).
@@ -128,3 +136,22 @@ ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
     --check drag=14.295:0.286 --check A_uy=0.8209e-3:0.041e-3
     --steady drag:0.005
   LABELS benchmark TIMEOUT 7200)
+# Stability edges on the Turek-Hron flag (doc/fsi.md, "Stability map", the
+# flag map: fluid level 1, the channel at rest, units scaled by 1000 so that
+# G = 500 is the benchmark's 0.5e6; the flag released from a bent shape,
+# tip 0.02 up). tests/fsi/stability_bounded.cc: the flag's kinetic + strain
+# energy never above 1.1 times its initial strain energy (nothing feeds it)
+# and |dV/V| <= 1 % at every step, the run reaching its End time.
+set(_flag ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm --solid flag
+  --set "Mesh/Global refinements=1" --set "Physical properties/Density=1"
+  --set "Physical properties/Viscosity=1e-3"
+  --set "Boundary conditions/Boundary condition 0/Velocity=0; 0"
+  --set "flag/Solid/Initial displacement=-(y-0.2)*2*0.02*(x-0.25)/0.35^2; 0.02*((x-0.25)/0.35)^2"
+  --set "Output/Write fields=false" --set "FSI/Maximum velocity=50")
+# implicit: the benchmark's stiffness at rho_s = 10 rho_f (FSI2's ratio),
+# dt 1e-2 (100 times the explicit variants' limit), 20 steps
+ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
+  COMPONENTS fsi ARGS ${_flag} --set "FSI/Coupling scheme=implicit"
+    --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
+    --set "Time stepping/Time step=1e-2" --set "Time stepping/End time=0.2"
+    --set "Output/Output directory=stability_flag_implicit")

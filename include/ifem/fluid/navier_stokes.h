@@ -240,7 +240,10 @@ namespace ifem
        * their owners). Call update_coupling_sparsity() when the groups have
        * changed (the solid moved); its cost is a sparsity pattern and a
        * matrix set-up, as in setup(). Either call invalidates a kept
-       * Jacobian (`Jacobian reuse`). setup(), load() and
+       * Jacobian (`Jacobian reuse`), except with `Jacobian reuse over
+       * coupling`: then set_coupling_term() keeps pattern, matrix and
+       * factorization when the new groups lie inside the pattern's (and
+       * when the term is removed). setup(), load() and
        * refine_flagged_cells() remove the term (the DoF numbering changes).
        * Without a term nothing of this costs anything.
        */
@@ -401,6 +404,10 @@ namespace ifem
           term is set) and reinitializes system_matrix with it. */
       void
       make_sparsity_pattern();
+      /** The coupling_groups() of @p term on all ranks, each sorted and
+          without duplicates, on every rank (collective). */
+      std::vector<std::vector<types::global_dof_index>>
+      gather_coupling_groups(const CouplingTerm<dim> &term) const;
       /** The coupling term's blocks at the ghosted @p evaluation_point,
           condensed into system_matrix (if @p assemble_matrix) and
           system_rhs; called by assemble() before the compress(). */
@@ -444,6 +451,9 @@ namespace ifem
       std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
       std::unique_ptr<TrilinosWrappers::PreconditionBase> preconditioner;
       bool jacobian_valid = false;
+      /** The (sorted) coupling groups system_matrix's pattern was built
+          with; empty without a term. */
+      std::vector<std::vector<types::global_dof_index>> pattern_groups;
       /** Set by newton() for one step whose exact Jacobian (with the d
        *  tau / d u terms) gave no descent: assemble() then leaves them out. */
       bool                          freeze_tau   = false;

@@ -145,6 +145,11 @@ namespace ifem
           factorization or preconditioner) over iterations and time steps
           while each iteration reduces the residual by at least r. */
       double jacobian_reuse = 0.;
+      /** `Nonlinear solver/Jacobian reuse over coupling`: with
+          jacobian_reuse > 0, a kept Jacobian survives a new coupling term
+          that fits the kept sparsity pattern, the removal of the term and
+          a new extra mass (a lagged Jacobian; the residual is current). */
+      bool jacobian_reuse_over_coupling = false;
 
       /** `Linear solver` */
       enum class LinearSolver
