@@ -5,8 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# libopenblas0-serial replaces Debian's reference BLAS (the alternative
+# libblas.so.3): MUMPS's multifrontal factorization lives on BLAS-3 and is
+# ~10x faster with it (FSI1 with the implicit coupling). Serial, because the
+# ranks already use the cores.
 packages=(build-essential cmake libdeal.ii-dev libeigen3-dev numdiff
-          openmpi-bin ccache python3)
+          openmpi-bin ccache python3 libopenblas0-serial)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" \
