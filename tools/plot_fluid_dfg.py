@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """DFG 2D-2: error of cD,max, cL,max and St against wall time.
 
-    tools/plot_fluid_dfg.py [-o PNG] [--from T] LABEL=DIR [LABEL=DIR ...]
+    tools/plot_fluid_dfg.py [-o PNG] [--from T] [--point LABEL=W,E1,E2,E3]
+                            LABEL=DIR [LABEL=DIR ...]
 
 Each DIR is the Output directory of a run of prm/dfg_2d2.prm (its
 statistics.csv). Over t >= T (default 6) it evaluates cD,max, cL,max and the
@@ -11,6 +12,12 @@ DIR/dofs if present), and plots the relative error against the centres of
 the 1996 bands (cD,max 3.23, cL,max 1.00, St 0.300) over the total wall time
 (the sum of the wall_time column). The default PNG is
 doc/figures/fluid_dfg2d2_error_vs_time.png.
+
+--point adds a run whose statistics.csv is gone (the earlier sessions' runs,
+recorded in doc/fluid.md): LABEL=WALL,CD_ERR,CL_ERR,ST_ERR with the errors in
+percent, e.g. "level 3=874,3.91,3.30,-2.44". --from may be LABEL=T per run
+directory ("--from-run LABEL=T"), so a run can be evaluated over its last
+periods.
 """
 import argparse
 import csv
@@ -53,17 +60,30 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("runs", nargs="+", help="LABEL=DIR")
     parser.add_argument("--from", dest="t_from", type=float, default=6.0)
+    parser.add_argument("--from-run", action="append", default=[],
+                        help="LABEL=T: evaluate that run over t >= T")
+    parser.add_argument("--point", action="append", default=[],
+                        help="LABEL=WALL,CD_ERR,CL_ERR,ST_ERR (percent)")
     parser.add_argument("-o", "--output",
                         default="doc/figures/fluid_dfg2d2_error_vs_time.png")
     args = parser.parse_args()
 
+    t_from = dict(x.rsplit("=", 1) for x in args.from_run)
     results = []
+    for point in args.point:
+        label, values = point.rsplit("=", 1)
+        wall, *errs = (float(v) for v in values.split(","))
+        results.append((label, {"wall": wall, **{
+            k: REF[k] * (1 + e / 100) for k, e in zip(REF, errs)}}))
     print("| mesh | DoFs | steps | Newton/step | wall | cD,max | err | "
           "cL,max | err | St | err |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for label, r in results:
+        print(f"| {label} (recorded) | | | | {r['wall']:.0f} s | "
+              f"{r['cD_max']:.4f} | | {r['cL_max']:.4f} | | {r['St']:.4f} | |")
     for run in args.runs:
-        label, directory = run.split("=", 1)
-        r = evaluate(directory, args.t_from)
+        label, directory = run.rsplit("=", 1)
+        r = evaluate(directory, float(t_from.get(label, args.t_from)))
         results.append((label, r))
         err = {k: r[k] / REF[k] - 1 for k in REF}
         print(f"| {label} | {r['dofs']} | {r['steps']} | {r['newton']:.2f} | "
@@ -76,15 +96,18 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6, 4))
+    results.sort(key=lambda lr: lr[1]["wall"])
+    fig, ax = plt.subplots(figsize=(6.5, 4.3))
     walls = [r["wall"] for _, r in results]
     for key, marker in (("cD_max", "o"), ("cL_max", "s"), ("St", "^")):
         errs = [max(abs(r[key] / REF[key] - 1), 1e-5) for _, r in results]
         ax.loglog(walls, errs, marker=marker, label=key)
-    for (label, r), x in zip(results, walls):
+    for n, ((label, r), x) in enumerate(zip(results, walls)):
         ax.annotate(label, (x, max(abs(r["cD_max"] / REF["cD_max"] - 1),
                                    1e-5)),
-                    textcoords="offset points", xytext=(4, 4), fontsize=8)
+                    textcoords="offset points",
+                    xytext=(-60 if n % 2 else 4, 4 if n % 2 else -10),
+                    fontsize=7)
     ax.axhline(0.01 / 3.23, color="0.6", ls=":", lw=1)
     ax.axhline(0.01, color="0.6", ls="--", lw=1)
     ax.axhline(0.005 / 0.3, color="0.6", ls="-.", lw=1)
