@@ -2,9 +2,13 @@
 // statistics.csv row against published values:
 //   test_fsi_run_checks FILE.prm [--set "Section/entry=value"]...
 //        [--check column=value:tolerance]... [--steady column:tolerance]...
+//        [--periodic column=amplitude:rtol:frequency:rtol]...
 // --check: |last - value| <= tolerance; --steady: the column changed by at
 // most tolerance (relative to its last value) over the last fifth of the
-// run (a steady state reached, not a transient passing through the band).
+// run (a steady state reached, not a transient passing through the band);
+// --periodic: over the last fifth of the run, the amplitude (max - min) / 2
+// and the frequency (from the upward crossings of the mean, interpolated
+// in time) within the relative tolerances of the published values.
 #include <ifem/base/exceptions.h>
 #include <ifem/fsi/fsi_problem.h>
 
@@ -32,7 +36,7 @@ main(int argc, char **argv)
       return 1;
     }
   std::vector<std::pair<std::string, std::string>> overrides;
-  std::vector<std::string>                         checks, steady;
+  std::vector<std::string>                         checks, steady, periodic;
   for (int i = 2; i + 1 < argc; i += 2)
     {
       const std::string key = argv[i], value = argv[i + 1];
@@ -45,6 +49,8 @@ main(int argc, char **argv)
         checks.push_back(value);
       else if (key == "--steady")
         steady.push_back(value);
+      else if (key == "--periodic")
+        periodic.push_back(value);
     }
   std::ifstream      in(argv[1]);
   std::ostringstream text;
@@ -101,6 +107,51 @@ main(int argc, char **argv)
       std::cout << name << " changed by " << change
                 << " (relative) over the last fifth of the run" << std::endl;
       ifem_tests::check_close(name + " steady", change, 0., tol);
+    }
+  for (const auto &c : periodic)
+    {
+      const auto        eq   = c.find('=');
+      const std::string name = c.substr(0, eq);
+      const auto        v    = Utilities::string_to_double(
+        Utilities::split_string_list(c.substr(eq + 1), ':'));
+      ifem_tests::check("--periodic " + c + " has four values", v.size() == 4);
+      if (v.size() != 4)
+        continue;
+      const auto         col  = column(name);
+      const auto         time = column("time");
+      const unsigned int from = col.size() - 1 - (col.size() - 1) / 5;
+      double             lo = col[from], hi = col[from], mean = 0;
+      for (unsigned int i = from; i < col.size(); ++i)
+        {
+          lo = std::min(lo, col[i]);
+          hi = std::max(hi, col[i]);
+          mean += col[i] / (col.size() - from);
+        }
+      std::vector<double> crossings;
+      for (unsigned int i = from + 1; i < col.size() && i < time.size(); ++i)
+        if (col[i - 1] < mean && col[i] >= mean)
+          crossings.push_back(time[i - 1]
+                              + (time[i] - time[i - 1]) * (mean - col[i - 1])
+                                  / (col[i] - col[i - 1]));
+      const double amplitude = (hi - lo) / 2;
+      const double frequency
+        = crossings.size() < 2
+            ? 0.
+            : (crossings.size() - 1) / (crossings.back() - crossings.front());
+      std::cout << name << ": mean " << mean << ", amplitude " << amplitude
+                << " (published " << v[0] << ", "
+                << 100. * (amplitude - v[0]) / v[0] << " %), frequency "
+                << frequency << " (published " << v[2] << ", "
+                << 100. * (frequency - v[2]) / v[2] << " %) from "
+                << crossings.size() << " upward crossings" << std::endl;
+      ifem_tests::check_close(name + " amplitude",
+                              amplitude,
+                              v[0],
+                              v[1] * v[0]);
+      ifem_tests::check_close(name + " frequency",
+                              frequency,
+                              v[2],
+                              v[3] * v[2]);
     }
   return ifem_tests::exit_code();
 }
