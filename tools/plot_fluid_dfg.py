@@ -13,6 +13,12 @@ the 1996 bands (cD,max 3.23, cL,max 1.00, St 0.300) over the total wall time
 (the sum of the wall_time column). The default PNG is
 doc/figures/fluid_dfg2d2_error_vs_time.png.
 
+--case 3d1z: DFG 3D-1Z instead (steady; runs whose label contains "box"
+are drawn as open markers off the refinement line): the last row's cD, cL and dp
+against the references 6.18533, 0.009401 (reference-values.md) and 0.1710
+(Braack & Richter 2006) over the run's wall time; default PNG
+doc/figures/fluid_dfg3d1z_error_vs_time.png.
+
 --point adds a run whose statistics.csv is gone (the earlier sessions' runs,
 recorded in doc/fluid.md): LABEL=WALL,CD_ERR,CL_ERR,ST_ERR with the errors in
 percent, e.g. "level 3=874,3.91,3.30,-2.44". --from may be LABEL=T per run
@@ -56,6 +62,55 @@ def evaluate(directory, t_from):
     }
 
 
+REF_3D = {"cD": 6.18533, "cL": 0.009401, "dp": 0.1710}
+
+
+def main_3d(args):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    results = []
+    print("| run | wall | cD | err | cL | err | dp | err |")
+    print("|---|---|---|---|---|---|---|---|")
+    for run in args.runs:
+        label, directory = run.rsplit("=", 1)
+        with open(os.path.join(directory, "statistics.csv")) as f:
+            last = list(csv.DictReader(f))[-1]
+        r = {k: float(last[k]) for k in REF_3D}
+        r["wall"] = float(last["wall_time"])
+        results.append((label, r))
+        err = {k: r[k] / REF_3D[k] - 1 for k in REF_3D}
+        print(f"| {label} | {r['wall']:.0f} s | " + " | ".join(
+            f"{r[k]:.6g} | {100 * err[k]:+.2f} %" for k in REF_3D) + " |")
+    fig, ax = plt.subplots(figsize=(6.5, 4.3))
+    # Runs labelled "box" are extra points, not part of the refinement line.
+    line = [(l, r) for l, r in results if "box" not in l]
+    extra = [(l, r) for l, r in results if "box" in l]
+    for key, marker in (("cD", "o"), ("cL", "s"), ("dp", "^")):
+        err = lambda r: max(abs(r[key] / REF_3D[key] - 1), 1e-5)
+        lines = ax.loglog([r["wall"] for _, r in line],
+                          [err(r) for _, r in line], marker=marker, label=key)
+        ax.loglog([r["wall"] for _, r in extra], [err(r) for _, r in extra],
+                  ls="none", marker=marker, mfc="none",
+                  color=lines[0].get_color())
+    for label, r in results:
+        ax.annotate(label, (r["wall"], abs(r["cD"] / REF_3D["cD"] - 1)),
+                    textcoords="offset points", xytext=(4, -10), fontsize=7)
+    # Half widths of the 1996 bands relative to the references.
+    ax.axhline(0.10 / 6.18533, color="0.6", ls=":", lw=1)
+    ax.axhline(0.001 / 0.009401, color="0.6", ls="--", lw=1)
+    ax.axhline(0.005 / 0.1710, color="0.6", ls="-.", lw=1)
+    ax.set_xlabel("wall time of the run [s] (2 shared cores, loaded)")
+    ax.set_ylabel("|relative error| vs reference")
+    ax.set_title("DFG 3D-1Z: error against wall time\n"
+                 "(grey: half band widths of cD : , cL --, dp -.)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(args.output or "doc/figures/fluid_dfg3d1z_error_vs_time.png",
+                dpi=90)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("runs", nargs="+", help="LABEL=DIR")
@@ -64,9 +119,13 @@ def main():
                         help="LABEL=T: evaluate that run over t >= T")
     parser.add_argument("--point", action="append", default=[],
                         help="LABEL=WALL,CD_ERR,CL_ERR,ST_ERR (percent)")
-    parser.add_argument("-o", "--output",
-                        default="doc/figures/fluid_dfg2d2_error_vs_time.png")
+    parser.add_argument("-o", "--output", default=None)
+    parser.add_argument("--case", choices=("2d2", "3d1z"), default="2d2")
     args = parser.parse_args()
+    if args.case == "3d1z":
+        return main_3d(args)
+    if args.output is None:
+        args.output = "doc/figures/fluid_dfg2d2_error_vs_time.png"
 
     t_from = dict(x.rsplit("=", 1) for x in args.from_run)
     results = []

@@ -57,9 +57,12 @@ ifem_add_test(NAME fluid_dfg_2d1 SOURCE dfg_check.cc COMPONENTS base fluid
   ARGS 2d1 ${CMAKE_SOURCE_DIR}/prm/dfg_2d1.prm 0.005 0.05 0.005 LABELS benchmark TIMEOUT 3600)
 ifem_add_test(NAME fluid_dfg_2d2 SOURCE dfg_check.cc COMPONENTS base fluid
   ARGS 2d2 ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm 6 LABELS benchmark TIMEOUT 7200)
-# DFG 3D-1Z-like (see the note in the .prm): runs the scene; its cD and cL
-# are discussed in doc/fluid.md.
-ifem_add_prm_test(NAME fluid_dfg_3d1z PRM ${CMAKE_SOURCE_DIR}/prm/dfg_3d1z.prm LABELS benchmark TIMEOUT 7200)
+# DFG 3D-1Z (prm/dfg_3d1z.prm, level 2): cD, cL and dp inside the 1996
+# bands, 1 and 2 ranks (doc/fluid.md).
+ifem_add_test(NAME fluid_dfg_3d1z SOURCE dfg_check.cc COMPONENTS base fluid
+  ARGS 3d1z ${CMAKE_SOURCE_DIR}/prm/dfg_3d1z.prm LABELS benchmark TIMEOUT 3600)
+ifem_add_test(NAME fluid_dfg_3d1z SOURCE dfg_check.cc COMPONENTS base fluid MPI 2
+  ARGS 3d1z ${CMAKE_SOURCE_DIR}/prm/dfg_3d1z.prm LABELS benchmark TIMEOUT 3600)
 # The extra lumped mass of NavierStokes::set_extra_mass: (M_fluid + m) a = F
 # in a periodic box.
 ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid)

@@ -7,6 +7,8 @@
 //     over t >= T_FROM: max cD, max cL and the Strouhal number
 //     St = f D / Ubar (f from the upward zero crossings of cL - mean)
 //     inside the 1996 bands.
+//   dfg_check 3d1z FILE.prm [Section/entry=value ...]
+//     the last row: cD, cL and dp inside the 1996 bands of 3D-1Z.
 #include <ifem/base/parameters.h>
 #include <ifem/fluid/fluid_problem.h>
 
@@ -23,15 +25,37 @@ using namespace dealii;
 
 using ifem_tests::read_csv;
 
+template <int dim>
+void
+run(const std::string                                      &file,
+    const std::vector<std::pair<std::string, std::string>> &overrides)
+{
+  ParameterHandler prm;
+  ifem::declare_top_level_parameters(prm);
+  ifem::fluid::FluidProblem<dim>::declare_parameters(prm);
+  ifem::parse_parameters(prm, ifem::read_file(file), file, overrides);
+  ifem::fluid::FluidProblem<dim> problem(prm);
+  // The driver's progress lines and timings go to a log, so that stdout
+  // holds only the values compared with the stored output.
+  std::ofstream   log("driver.log");
+  std::streambuf *stdout_buffer = std::cout.rdbuf(log.rdbuf());
+  problem.run();
+  std::cout.rdbuf(stdout_buffer);
+}
+
+
+
 int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  if (argc < 4)
+  if (argc < 3)
     return 1;
   const std::string mode           = argv[1];
-  const int         first_override = mode == "2d1" ? 6 : 4;
+  const int         first_override = mode == "2d1" ? 6 : mode == "3d1z" ? 3 : 4;
+  if (argc < first_override)
+    return 1;
   std::vector<std::pair<std::string, std::string>> overrides
     = {{"Output/Output directory", "results"}};
   for (int i = first_override; i < argc; ++i)
@@ -40,25 +64,30 @@ main(int argc, char **argv)
       const auto        eq = a.find('=');
       overrides.emplace_back(a.substr(0, eq), a.substr(eq + 1));
     }
-  {
-    ParameterHandler prm;
-    ifem::declare_top_level_parameters(prm);
-    ifem::fluid::FluidProblem<2>::declare_parameters(prm);
-    ifem::parse_parameters(prm, ifem::read_file(argv[2]), argv[2], overrides);
-    ifem::fluid::FluidProblem<2> problem(prm);
-    // The driver's progress lines and timings go to a log, so that stdout
-    // holds only the values compared with the stored output.
-    std::ofstream   log("driver.log");
-    std::streambuf *stdout_buffer = std::cout.rdbuf(log.rdbuf());
-    problem.run();
-    std::cout.rdbuf(stdout_buffer);
-  }
+  if (mode == "3d1z")
+    run<3>(argv[2], overrides);
+  else
+    run<2>(argv[2], overrides);
   if (!root)
     return 0;
   auto stats = read_csv("results/statistics.csv");
   std::cout << std::setprecision(8);
 
-  if (mode == "2d1")
+  if (mode == "3d1z")
+    {
+      // Schaefer & Turek 1996, 3D-1Z: the acceptable ranges of the paper
+      // (reference values cD 6.18533, cL 0.009401, dp 0.1710).
+      const double cD = stats["cD"].back(), cL = stats["cL"].back(),
+                   dp = stats["dp"].back();
+      std::cout << "cD = " << cD << "\ncL = " << cL << "\ndp = " << dp
+                << std::endl;
+      std::cerr << "relative errors: cD " << cD / 6.18533 - 1 << ", cL "
+                << cL / 0.009401 - 1 << ", dp " << dp / 0.1710 - 1 << std::endl;
+      ifem_tests::check("cD in [6.05, 6.25]", cD >= 6.05 && cD <= 6.25);
+      ifem_tests::check("cL in [0.008, 0.010]", cL >= 0.008 && cL <= 0.010);
+      ifem_tests::check("dp in [0.165, 0.175]", dp >= 0.165 && dp <= 0.175);
+    }
+  else if (mode == "2d1")
     {
       const double cD = stats["cD"].back(), cL = stats["cL"].back(),
                    dp     = stats["dp"].back();
