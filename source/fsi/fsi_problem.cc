@@ -891,13 +891,22 @@ namespace ifem
          << ", dt = " << fluid_params.time.dt
          << ", Coupling scheme = " << scheme_name(scheme) << "): " << what
          << ". ";
+      // the two limits of the stability map (doc/fsi.md): added mass
+      // (density ratio) and the elastic waves of the explicit internal
+      // force (dt below about the solid's node spacing over its wave speed)
       if (scheme == CouplingScheme::explicit_step)
         os << "Try FSI/Coupling scheme = subiterated or semi-implicit "
-              "(stable for large density ratios), or a smaller Time "
-              "stepping/Time step.";
+              "(stable for large density ratios), implicit (also for stiff "
+              "solids: explicit and semi-implicit need dt below about the "
+              "solid's node spacing over its wave speed sqrt((lambda + 2 G) "
+              "/ max(rho_s, rho_f)), see the stability map in doc/fsi.md), "
+              "or a smaller Time stepping/Time step.";
       else if (scheme == CouplingScheme::semi_implicit)
-        os << "Try FSI/Coupling scheme = implicit or subiterated (stiff "
-              "solids), or a smaller Time stepping/Time step.";
+        os << "Try FSI/Coupling scheme = implicit (stiff solids: the "
+              "elastic force is explicit here and needs dt below about the "
+              "solid's node spacing over its wave speed sqrt((lambda + 2 G) "
+              "/ max(rho_s, rho_f)), see the stability map in doc/fsi.md), "
+              "or a smaller Time stepping/Time step.";
       else if (scheme == CouplingScheme::implicit)
         os << "Try a smaller Time stepping/Time step (the kernel positions "
               "and the fluid stress are lagged) or a finer solid mesh.";
@@ -944,9 +953,16 @@ namespace ifem
             break;
           if (it >= fluid_params.newton_max_iterations
               || !std::isfinite(residual))
-            throw SolverFailure("the fluid Newton iteration of a "
-                                "sub-iteration did not converge (residual "
-                                + std::to_string(residual) + ")");
+            {
+              // std::to_string's fixed six decimals printed 1e-6 and 1e-9
+              // alike as 0.000001 / 0.000000
+              std::ostringstream os;
+              os << "the fluid Newton iteration of a sub-iteration did not "
+                    "converge (residual "
+                 << residual << " > tolerance " << tolerance << " after " << it
+                 << " iterations)";
+              throw SolverFailure(os.str());
+            }
           du = 0;
           if (fluid_params.linear_solver
               == fluid::NavierStokesParameters::LinearSolver::direct)

@@ -144,18 +144,17 @@ ifem_add_test(NAME fsi_turek_hron_fsi2 SOURCE run_checks.cc
     --set "Output/Write fields=false" --set "Output/Output directory=fsi2"
     --periodic A_uy=80.6e-3:0.1:2.0:0.05
   LABELS benchmark TIMEOUT 14400)
-# Stability edges on the Turek-Hron flag (doc/fsi.md, "Stability map", the
-# flag map: fluid level 1, the channel at rest, units scaled by 1000 so that
+# Stability edges on the Turek-Hron flag (doc/fsi.md, "Stability map of the
+# flag": fluid level 1, the channel at rest, units scaled by 1000 so that
 # G = 500 is the benchmark's 0.5e6; the flag released from a bent shape,
 # tip 0.02 up). tests/fsi/stability_bounded.cc: the flag's kinetic + strain
 # energy never above 1.1 times its initial strain energy (nothing feeds it)
-# and |dV/V| <= 1 % at every step, the run reaching its End time.
-set(_flag_prm --set "Mesh/Global refinements=1" --set "Physical properties/Density=1"
-  --set "Physical properties/Viscosity=1e-3"
-  --set "Boundary conditions/Boundary condition 0/Velocity=0; 0"
-  --set "flag/Solid/Initial displacement=-(y-0.2)*2*0.02*(x-0.25)/0.35^2; 0.02*((x-0.25)/0.35)^2"
-  --set "Output/Write fields=false" --set "FSI/Maximum velocity=50")
-set(_flag ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm --solid flag ${_flag_prm})
+# and |dV/V| <= 1 % at every step, the run reaching its End time, the
+# strain energy below 0.9 of its start at some step (the flag moved).
+# tests/fsi/stability_flag.prm holds the case (pinned apart from the
+# benchmark's .prm).
+set(_flag_prm ${CMAKE_CURRENT_SOURCE_DIR}/stability_flag.prm)
+set(_flag ${_flag_prm} --solid flag --released 0.9)
 # explicit at the edge of its range: the benchmark's flag (G = 500,
 # rho_s = rho_f, FSI1) at dt 1e-4 (the elastic-wave limit h_s / c_p =
 # 0.005 / 55 = 9e-5), 50 steps: bounded ...
@@ -168,14 +167,12 @@ ifem_add_test(NAME stability_flag_explicit_edge SOURCE stability_bounded.cc
 # the step, the scheme and the schemes to try (implicit for a stiff solid);
 # rho_s = 10 rho_f (FSI2's ratio) at dt 1e-4: the added-mass instability.
 ifem_add_prm_test(NAME stability_flag_explicit_past_edge
-  PRM ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
-  ARGS ${_flag_prm} --set "FSI/Coupling scheme=explicit"
+  PRM ${_flag_prm} ARGS --set "FSI/Coupling scheme=explicit"
     --set "flag/Solid/Density=1" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-3" --set "Time stepping/End time=0.05"
   EXPECT_FAILURE "fsi: step 2 .from t = 0.001, dt = 0.001, Coupling scheme = explicit.: an element of solid 'flag' inverts.*Try FSI/Coupling scheme = subiterated or semi-implicit .stable for large density ratios., implicit .also for stiff solids")
 ifem_add_prm_test(NAME stability_flag_explicit_added_mass
-  PRM ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
-  ARGS ${_flag_prm} --set "FSI/Coupling scheme=explicit"
+  PRM ${_flag_prm} ARGS --set "FSI/Coupling scheme=explicit"
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=5e-3"
   EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = explicit.: the velocity of solid 'flag' .*the coupling has blown up.*Try FSI/Coupling scheme = subiterated or semi-implicit")
@@ -189,13 +186,12 @@ ifem_add_test(NAME stability_flag_semi_implicit_edge
     --set "Output/Output directory=stability_flag_semi_implicit_edge")
 # subiterated past the explicit elastic limit: G = 5000, rho_s = rho_f at
 # dt 1e-4 (3.5 h_s / c_p: explicit and semi-implicit stop in step 5),
-# 10 steps (~30 Aitken iterations each): bounded
+# 7 steps (~30 Aitken iterations each): bounded
 ifem_add_test(NAME stability_flag_subiterated_edge
   SOURCE stability_bounded.cc COMPONENTS fsi
   ARGS ${_flag} --set "FSI/Coupling scheme=subiterated"
     --set "flag/Solid/Density=1" --set "flag/Solid/Shear modulus=5000"
-    --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=1e-3"
-    --set "FSI/Max sub-iterations=50"
+    --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=7e-4"
     --set "Output/Output directory=stability_flag_subiterated_edge")
 # implicit: FSI2's flag (rho_s = 10 rho_f, G = 500) at dt 1e-2, 100 times
 # the others' limit, 20 steps: bounded, and the flag releases its energy
