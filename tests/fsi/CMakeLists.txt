@@ -111,9 +111,14 @@ endforeach()
 # is one that the explicit step (blown up at this dt) or a flag without
 # elasticity (swept away: A_ux ~ 0.1) cannot meet; the run must also be
 # steady (drag changes < 3 % over the last fifth).
+# (Session 3's boxes and 35 x 2 flag: the .prm's finest level is for the
+# benchmark run below.)
 ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
   COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
-    --set "Mesh/Global refinements=1" --set "Time stepping/Time step=0.05"
+    --set "Mesh/Global refinements=1"
+    --set "Mesh/Local refinement boxes=0.1, 0.1 : 0.7, 0.3 : 1 ; 0.22, 0.16 : 0.65, 0.24 : 1"
+    --set "flag/Mesh/Grid arguments=35, 2 : 0.25, 0.19 : 0.6, 0.21 : true"
+    --set "Time stepping/Time step=0.05"
     --set "Time stepping/End time=3" --set "Output/Write fields=false"
     --set "Output/Output directory=fsi1_coarse"
     --check drag=14.295:7.5 --check A_ux=0.0227e-3:0.2e-3
@@ -127,11 +132,12 @@ foreach(_np 1 2)
     NUMDIFF_REL 1e-5)
 endforeach()
 # The full-accuracy run (label benchmark; the targets of issue 5: A_uy
-# within 5 %, drag within 2 %). It does not pass yet: the IFEM flag's drag
-# converges at first order in the fluid h near the flag (doc/fsi_scenes.md).
+# within 5 %, drag within 2 %) on the .prm as shipped (h 0.0016 at the
+# flag, 140 x 8 flag, dt 0.04, T = 5; ~20-30 min loaded). It passes A_uy
+# (-1.1 %) and fails the drag (+2.7 %): the IFEM flag's drag converges
+# slowly in the fluid h near the flag (doc/fsi_scenes.md section 4).
 ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
   COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
-    --set "Time stepping/Time step=0.02" --set "Time stepping/End time=6"
     --set "Output/Write fields=false" --set "Output/Output directory=fsi1"
     --check drag=14.295:0.286 --check A_uy=0.8209e-3:0.041e-3
     --steady drag:0.005

@@ -33,10 +33,16 @@ main(int argc, char **argv)
   text << in.rdbuf();
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
 
-  const ifem_tests::Overrides    common  = {{"Mesh/Global refinements", "1"},
-                                            {"Time stepping/Time step", "0.05"},
-                                            {"Time stepping/End time", "0.5"},
-                                            {"Output/Write fields", "false"}};
+  // The .prm's best level refines the flag's box further and the flag to
+  // 140 x 8; this test keeps session 3's coarse set-up.
+  const ifem_tests::Overrides common
+    = {{"Mesh/Global refinements", "1"},
+       {"Mesh/Local refinement boxes",
+        "0.1, 0.1 : 0.7, 0.3 : 1 ; 0.22, 0.16 : 0.65, 0.24 : 1"},
+       {"flag/Mesh/Grid arguments", "35, 2 : 0.25, 0.19 : 0.6, 0.21 : true"},
+       {"Time stepping/Time step", "0.05"},
+       {"Time stepping/End time", "0.5"},
+       {"Output/Write fields", "false"}};
   const std::vector<std::string> columns = {"drag", "lift", "A_ux", "A_uy"};
 
   std::map<std::string, double> value[2];
@@ -46,13 +52,12 @@ main(int argc, char **argv)
       ifem_tests::Overrides o = common;
       o.emplace_back("Output/Output directory",
                      lagged ? "solver_lagged" : "solver_fresh");
-      if (lagged)
-        {
-          o.emplace_back("Linear solver/Direct solver", "Amesos_Mumps");
-          o.emplace_back("Nonlinear solver/Jacobian reuse", "0.3");
-          o.emplace_back("Nonlinear solver/Jacobian reuse over coupling",
-                         "true");
-        }
+      o.emplace_back("Linear solver/Method", "direct");
+      o.emplace_back("Linear solver/Direct solver",
+                     lagged ? "Amesos_Mumps" : "Amesos_Klu");
+      o.emplace_back("Nonlinear solver/Jacobian reuse", lagged ? "0.3" : "0");
+      o.emplace_back("Nonlinear solver/Jacobian reuse over coupling",
+                     lagged ? "true" : "false");
       ParameterHandler prm;
       auto             problem = ifem_tests::run_quietly<2>(prm, text.str(), o);
       auto            &st      = problem->get_statistics();
