@@ -111,12 +111,14 @@ endforeach()
 # is one that the explicit step (blown up at this dt) or a flag without
 # elasticity (swept away: A_ux ~ 0.1) cannot meet; the run must also be
 # steady (drag changes < 3 % over the last fifth).
-# (Session 3's boxes and 35 x 2 flag: the .prm's finest level is for the
-# benchmark run below.)
+# (Session 3's 35 x 2 flag and h 0.0125 at the flag, from one box over
+# cylinder, wake and flag refined twice: the .prm's finest level is for the
+# benchmark run below. A ';' cannot be passed through the test harness, so
+# session 3's two boxes cannot be written here.)
 ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
   COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     --set "Mesh/Global refinements=1"
-    --set "Mesh/Local refinement boxes=0.1, 0.1 : 0.7, 0.3 : 1 ; 0.22, 0.16 : 0.65, 0.24 : 1"
+    --set "Mesh/Local refinement boxes=0.1, 0.1 : 0.7, 0.3 : 2"
     --set "flag/Mesh/Grid arguments=35, 2 : 0.25, 0.19 : 0.6, 0.21 : true"
     --set "Time stepping/Time step=0.05"
     --set "Time stepping/End time=3" --set "Output/Write fields=false"
