@@ -52,10 +52,12 @@ if png:
     for ax, name in zip(axes, ["A_uy", "A_ux"]):
         m0, a0, _ = PUBLISHED[name]
         ax.plot(t, [1e3 * float(r[name]) for r in rows], lw=0.8, label="ifem")
-        for y in (m0 - a0, m0 + a0):
-            ax.axhline(1e3 * y, color="k", ls="--", lw=0.6)
+        # the published band only once the run has grown into its range
+        if max(abs(float(r[name])) for r in rows) > 0.2 * a0:
+            for y in (m0 - a0, m0 + a0):
+                ax.axhline(1e3 * y, color="k", ls="--", lw=0.6)
         ax.set_ylabel(name + " [mm]")
-    axes[0].legend(["ifem", "Turek & Hron mean +- amplitude"], loc="lower left")
+        ax.set_title(f"published {1e3 * m0:g} +- {1e3 * a0:g} mm", fontsize=8)
     axes[1].set_xlabel("t [s]")
     fig.suptitle("Turek-Hron FSI2, IFEM flag (prm/turek_hron_fsi2.prm)")
     fig.tight_layout()
