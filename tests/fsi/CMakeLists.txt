@@ -135,8 +135,8 @@ foreach(_np 1 2)
 endforeach()
 # The full-accuracy run (label benchmark; the targets of issue 5: A_uy
 # within 5 %, drag within 2 %) on the .prm as shipped (h 0.0016 at flag
-# and cylinder, 140 x 8 flag, dt 0.04, T = 5; ~25-30 min loaded): the run
-# to t = 4 gave drag +1.87 % and A_uy -0.5 % (doc/fsi_scenes.md section 4).
+# and cylinder, 140 x 8 flag, dt 0.04, T = 5; 938 s loaded): it passes,
+# drag +1.85 %, A_uy +0.22 % (doc/fsi_scenes.md section 4).
 ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
   COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     --set "Output/Write fields=false" --set "Output/Output directory=fsi1"
