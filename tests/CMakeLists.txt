@@ -14,6 +14,21 @@ find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
 find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
 set(IFEM_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe --bind-to none)
 
+# A ';' inside one argument (--set "Mesh/Local refinement boxes=a ; b")
+# becomes two list elements on the way through ARGN and shifts every
+# argument after it, silently: refuse it. ARGV<i> still holds the argument
+# as written.
+macro(_ifem_reject_semicolons _function _argc)
+  math(EXPR _last "${_argc} - 1")
+  foreach(_i RANGE ${_last})
+    if("${ARGV${_i}}" MATCHES ";")
+      message(FATAL_ERROR "${_function}: the argument '${ARGV${_i}}' "
+        "contains ';', which CMake would split into two arguments; put "
+        "such settings into a .prm file of the test instead")
+    endif()
+  endforeach()
+endmacro()
+
 function(_ifem_register_test _name _dir _expected)
   cmake_parse_arguments(T "" "MPI;NUMDIFF_REL;NUMDIFF_ABS;TIMEOUT;RESULT;EXPECT_FAILURE" "LABELS;COMMAND" ${ARGN})
   set(_cmd ${T_COMMAND})
@@ -49,6 +64,7 @@ function(_ifem_register_test _name _dir _expected)
 endfunction()
 
 function(ifem_add_test)
+  _ifem_reject_semicolons(ifem_add_test ${ARGC})
   cmake_parse_arguments(T "" "NAME;SOURCE;MPI;NUMDIFF_REL;NUMDIFF_ABS;TIMEOUT" "COMPONENTS;LABELS;ARGS" ${ARGN})
   get_filename_component(_src ${T_SOURCE} ABSOLUTE)
   get_filename_component(_srcdir ${_src} DIRECTORY)
@@ -79,6 +95,7 @@ function(ifem_add_test)
 endfunction()
 
 function(ifem_add_prm_test)
+  _ifem_reject_semicolons(ifem_add_prm_test ${ARGC})
   cmake_parse_arguments(T "" "NAME;PRM;MPI;NUMDIFF_REL;NUMDIFF_ABS;TIMEOUT;RESULT;EXPECTED;EXPECT_FAILURE" "LABELS;ARGS" ${ARGN})
   get_filename_component(_prm ${T_PRM} ABSOLUTE)
   set(_expected)
