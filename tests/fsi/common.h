@@ -12,13 +12,17 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "../tests.h"
 
 namespace ifem_tests
 {
@@ -62,6 +66,53 @@ namespace ifem_tests
         std::cerr << sink.str();
         throw;
       }
+  }
+
+  /**
+   * Runs the 2d FSI .prm file @p filename with @p overrides (with the
+   * driver's console lines if not @p quiet) and returns its statistics.csv
+   * columns on rank 0 (empty on the other ranks). A run that throws is a
+   * failed check, with what it threw on std::cerr.
+   */
+  inline std::map<std::string, std::vector<double>>
+  run_prm_file(const std::string &filename,
+               const Overrides   &overrides,
+               const bool         quiet)
+  {
+    std::ifstream      in(filename);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string directory;
+    try
+      {
+        dealii::ParameterHandler prm;
+        if (quiet)
+          run_quietly<2>(prm, text.str(), overrides);
+        else
+          make_fsi_problem<2>(prm, text.str(), overrides)->run();
+        prm.enter_subsection("Output");
+        directory = prm.get("Output directory");
+        prm.leave_subsection();
+      }
+    catch (const std::exception &e)
+      {
+        check(std::string("the run of ") + filename + " (" + e.what() + ")",
+              false);
+        return {};
+      }
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      return {};
+    return read_csv(directory + "/statistics.csv");
+  }
+
+  /** The column @p name; a missing one is a failed check (and {0}). */
+  inline std::vector<double>
+  csv_column(const std::map<std::string, std::vector<double>> &columns,
+             const std::string                                &name)
+  {
+    const auto it = columns.find(name);
+    check("column " + name + " exists", it != columns.end());
+    return it == columns.end() ? std::vector<double>{0.} : it->second;
   }
 
   /** Prints "column = last value" (8 digits) of each column, on rank 0. */

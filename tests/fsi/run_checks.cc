@@ -52,32 +52,13 @@ main(int argc, char **argv)
       else if (key == "--periodic")
         periodic.push_back(value);
     }
-  std::ifstream      in(argv[1]);
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string directory;
-  try
-    {
-      ParameterHandler prm;
-      auto             problem
-        = ifem_tests::make_fsi_problem<2>(prm, text.str(), overrides);
-      prm.enter_subsection("Output");
-      directory = prm.get("Output directory");
-      prm.leave_subsection();
-      problem->run();
-    }
-  catch (const std::exception &e)
-    {
-      std::cerr << "run failed: " << e.what() << std::endl;
-      return 1;
-    }
+  const auto columns = ifem_tests::run_prm_file(argv[1], overrides, false);
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return 0;
-  const auto columns = ifem_tests::read_csv(directory + "/statistics.csv");
-  const auto column  = [&](const std::string &name) {
-    const auto it = columns.find(name);
-    ifem_tests::check("column " + name + " exists", it != columns.end());
-    return it == columns.end() ? std::vector<double>{0.} : it->second;
+  if (columns.empty())
+    return ifem_tests::exit_code();
+  const auto column = [&](const std::string &name) {
+    return ifem_tests::csv_column(columns, name);
   };
   for (const auto &c : checks)
     {
