@@ -69,6 +69,42 @@ namespace ifem_tests
   }
 
   /**
+   * The "--key value" pairs of a test program's arguments after the .prm
+   * file (argv[2] on), by key; the values of "--set Section/entry=value"
+   * also as Overrides.
+   */
+  struct Options
+  {
+    std::map<std::string, std::vector<std::string>> values;
+    Overrides                                       overrides;
+
+    std::vector<std::string>
+    operator[](const std::string &key) const
+    {
+      const auto it = values.find(key);
+      return it == values.end() ? std::vector<std::string>{} : it->second;
+    }
+  };
+
+  inline Options
+  parse_options(const int argc, char **argv)
+  {
+    Options options;
+    for (int i = 2; i + 1 < argc; i += 2)
+      {
+        const std::string key = argv[i], value = argv[i + 1];
+        options.values[key].push_back(value);
+        if (key == "--set")
+          {
+            const auto eq = value.find('=');
+            options.overrides.emplace_back(value.substr(0, eq),
+                                           value.substr(eq + 1));
+          }
+      }
+    return options;
+  }
+
+  /**
    * Runs the 2d FSI .prm file @p filename with @p overrides (with the
    * driver's console lines if not @p quiet) and returns its statistics.csv
    * columns on rank 0 (empty on the other ranks). A run that throws is a

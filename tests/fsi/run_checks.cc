@@ -35,24 +35,12 @@ main(int argc, char **argv)
                 << std::endl;
       return 1;
     }
-  std::vector<std::pair<std::string, std::string>> overrides;
-  std::vector<std::string>                         checks, steady, periodic;
-  for (int i = 2; i + 1 < argc; i += 2)
-    {
-      const std::string key = argv[i], value = argv[i + 1];
-      if (key == "--set")
-        {
-          const auto eq = value.find('=');
-          overrides.emplace_back(value.substr(0, eq), value.substr(eq + 1));
-        }
-      else if (key == "--check")
-        checks.push_back(value);
-      else if (key == "--steady")
-        steady.push_back(value);
-      else if (key == "--periodic")
-        periodic.push_back(value);
-    }
-  const auto columns = ifem_tests::run_prm_file(argv[1], overrides, false);
+  const auto options  = ifem_tests::parse_options(argc, argv);
+  const auto checks   = options["--check"];
+  const auto steady   = options["--steady"];
+  const auto periodic = options["--periodic"];
+  const auto columns
+    = ifem_tests::run_prm_file(argv[1], options.overrides, false);
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return 0;
   if (columns.empty())

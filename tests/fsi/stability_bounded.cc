@@ -38,27 +38,17 @@ main(int argc, char **argv)
                 << std::endl;
       return 1;
     }
-  std::vector<std::pair<std::string, std::string>> overrides;
-  std::string                                      solid = "flag";
-  double energy_bound = 1.1, volume_bound = 1e-2, released = 1.;
-  for (int i = 2; i + 1 < argc; i += 2)
-    {
-      const std::string key = argv[i], value = argv[i + 1];
-      if (key == "--set")
-        {
-          const auto eq = value.find('=');
-          overrides.emplace_back(value.substr(0, eq), value.substr(eq + 1));
-        }
-      else if (key == "--solid")
-        solid = value;
-      else if (key == "--energy")
-        energy_bound = std::stod(value);
-      else if (key == "--volume")
-        volume_bound = std::stod(value);
-      else if (key == "--released")
-        released = std::stod(value);
-    }
-  const auto columns = ifem_tests::run_prm_file(argv[1], overrides, true);
+  const auto options = ifem_tests::parse_options(argc, argv);
+  const auto last    = [&](const std::string &key, const std::string &value) {
+    const auto v = options[key];
+    return v.empty() ? value : v.back();
+  };
+  const std::string solid        = last("--solid", "flag");
+  const double      energy_bound = std::stod(last("--energy", "1.1"));
+  const double      volume_bound = std::stod(last("--volume", "1e-2"));
+  const double      released     = std::stod(last("--released", "1"));
+  const auto        columns
+    = ifem_tests::run_prm_file(argv[1], options.overrides, true);
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return 0;
   if (columns.empty())
