@@ -69,6 +69,13 @@ namespace ifem
     return {{0., 0., 0.}};
   }
 
+  std::array<double, 3>
+  TimeStepping::bdf2_coefficients(const double dt, const double dt_old)
+  {
+    const double w = dt / dt_old;
+    return {{(1. + 2. * w) / (1. + w), -(1. + w), w * w / (1. + w)}};
+  }
+
   void
   OutputParameters::declare_parameters(ParameterHandler  &prm,
                                        const std::string &default_directory)

@@ -112,7 +112,10 @@ namespace ifem
 
       if (restart)
         {
-          ns->load(checkpoint);
+          // The fluid alone may continue with another Time step (variable-
+          // step BDF2 across the change): a limit cycle reached at one dt
+          // is then the start of a run at a finer one.
+          ns->load(checkpoint, true);
           // Keep the rows up to the checkpoint (one per step), drop those a
           // run written past it may have left.
           statistics->read(output.file("statistics.csv"));
@@ -169,12 +172,14 @@ namespace ifem
         }
       else
         {
-          const unsigned int n_steps = params.time.n_steps();
+          // By time, not by a step count: a restart may change dt.
+          const double end_time = params.time.end_time;
+          const double eps      = 1e-8 * params.time.dt;
           if (output.interval > 0 && !restart)
             write_fields(0);
-          for (unsigned int step = ns->step_number() + 1; step <= n_steps;
-               ++step)
+          while (ns->time() < end_time - eps)
             {
+              const unsigned int step = ns->step_number() + 1;
               Timer     step_timer(comm, true);
               SolveInfo info;
               try
@@ -188,7 +193,7 @@ namespace ifem
                 }
               record_step(info, step_timer.wall_time());
               if ((output.interval > 0 && step % output.interval == 0)
-                  || (output.interval == 0 && step == n_steps))
+                  || (output.interval == 0 && ns->time() >= end_time - eps))
                 write_fields(step);
               if (checkpoint_interval > 0 && step % checkpoint_interval == 0)
                 ns->save(checkpoint);

@@ -1295,29 +1295,37 @@ namespace ifem
                          "advance() needs bdf1 or bdf2");
       const TrilinosWrappers::MPI::Vector last_old   = old_solution;
       const TrilinosWrappers::MPI::Vector last_older = older_solution;
-      older_solution                                 = old_solution;
-      old_solution                                   = solution;
+      const std::array<double, 3>         last_bdf   = bdf;
+      // The size of the last step: it differs from dt only after a
+      // restart with another Time step (load(prefix, true)).
+      const double dt_last = bdf_dt > 0. ? bdf_dt : params.time.dt;
+      const double w       = params.time.dt / dt_last;
+      older_solution       = old_solution;
+      old_solution         = solution;
       ++current_step;
       current_time += params.time.dt;
-      bdf    = params.time.bdf_coefficients(current_step);
+      bdf = params.time.bdf_coefficients(current_step);
+      if (bdf[2] != 0. && w != 1.)
+        bdf = TimeStepping::bdf2_coefficients(params.time.dt, dt_last);
       bdf_dt = params.time.dt;
       make_constraints(current_time);
-      // Start Newton from the linear extrapolation 2 u^n - u^{n-1}, which
-      // is second-order close to the new solution.
+      // Start Newton from the linear extrapolation u^n + w (u^n - u^{n-1})
+      // (2 u^n - u^{n-1} for equal steps), second-order close to the new
+      // solution.
       if (current_step >= 2)
         {
           TrilinosWrappers::MPI::Vector guess(owned_dofs, comm),
             tmp(owned_dofs, comm);
           guess = old_solution;
-          guess *= 2.;
+          guess *= 1. + w;
           tmp = older_solution;
-          guess -= tmp;
+          guess.add(-w, tmp);
           solution = guess;
         }
       use_stabilization_state = params.tau_extrapolated;
       if (use_stabilization_state)
         {
-          // 2 u^n - u^{n-1}: the Newton start above (u^n in step 1).
+          // The extrapolation: the Newton start above (u^n in step 1).
           stabilization_state.reinit(owned_dofs, relevant_dofs, comm);
           stabilization_state = current_step >= 2 ? solution : old_solution;
         }
@@ -1343,6 +1351,8 @@ namespace ifem
           solution       = old_solution;
           old_solution   = last_old;
           older_solution = last_older;
+          bdf            = last_bdf;
+          bdf_dt         = dt_last;
           --current_step;
           current_time -= params.time.dt;
           make_constraints(current_time);
@@ -1425,7 +1435,7 @@ namespace ifem
 
     template <int dim>
     void
-    NavierStokes<dim>::load(const std::string &prefix)
+    NavierStokes<dim>::load(const std::string &prefix, const bool allow_new_dt)
     {
       TimerOutput::Scope scope(timer, "checkpoint");
       const std::string  state_file = prefix + ".state";
@@ -1459,13 +1469,13 @@ namespace ifem
                          + std::to_string(int(entries["dim"][0]))
                          + "d fluid, this is " + std::to_string(dim) + "d");
       const double dt = entries["dt"][0];
-      if (std::abs(dt - params.time.dt) > 1e-12 * dt)
+      if (!allow_new_dt && std::abs(dt - params.time.dt) > 1e-12 * dt)
         {
           std::ostringstream os;
           os << std::setprecision(17)
              << "Time stepping/Time step = " << params.time.dt
              << " differs from the dt = " << dt << " of the checkpoint '"
-             << state_file << "' (BDF2 with a changed step is not implemented)";
+             << state_file << "' (this driver keeps the checkpoint's step)";
           throw InputError(os.str());
         }
 

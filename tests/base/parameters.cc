@@ -1,6 +1,7 @@
 // Parameter errors name the entry and the source; --set reaches nested
 // entries; BDF coefficients are consistent (sum to zero, exact for linear
-// functions of t).
+// functions of t); variable-step BDF2 differentiates 1, t, t^2 exactly at
+// step ratios 1/2, 1 and 3.
 #include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
 #include <ifem/base/time_stepping.h>
@@ -83,5 +84,25 @@ main(int argc, char **argv)
       ifem_tests::check_close("BDF derivative of t", derivative, 1., 1e-15);
     }
   ifem_tests::check("n_steps", ts.n_steps() == 10);
+  for (const double dt_old : {0.2, 0.1, 0.1 / 3.})
+    {
+      const double dt = 0.1;
+      const auto   a  = ifem::TimeStepping::bdf2_coefficients(dt, dt_old);
+      // t_{n+1} = 1, t_n = 1 - dt, t_{n-1} = 1 - dt - dt_old
+      const double t1 = 1., t0 = t1 - dt, tm = t0 - dt_old;
+      const std::string w = " (dt/dt_old = " + std::to_string(dt / dt_old) + ")";
+      ifem_tests::check_close("BDF2 of 1" + w, a[0] + a[1] + a[2], 0., 1e-14);
+      ifem_tests::check_close("BDF2 of t" + w,
+                              (a[0] * t1 + a[1] * t0 + a[2] * tm) / dt,
+                              1.,
+                              1e-12);
+      ifem_tests::check_close("BDF2 of t^2" + w,
+                              (a[0] * t1 * t1 + a[1] * t0 * t0 + a[2] * tm * tm)
+                                / dt,
+                              2. * t1,
+                              1e-12);
+    }
+  const auto fixed = ifem::TimeStepping::bdf2_coefficients(0.1, 0.1);
+  ifem_tests::check_close("BDF2 at equal steps", fixed[0], 1.5, 1e-15);
   return ifem_tests::exit_code();
 }

@@ -68,9 +68,10 @@ ifem_add_test(NAME fluid_dfg_3d1z SOURCE dfg_check.cc COMPONENTS base fluid MPI 
 ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid MPI 2)
 # Checkpoint/restart: N steps = N/2 + restart + N/2 (statistics.csv), with
-# hanging nodes, 1 and 2 ranks.
-ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)
-ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm)
+# hanging nodes, 1 and 2 ranks; a restart with a new dt (variable-step BDF2)
+# is exact for a flow linear in t.
+ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
+ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
 # The DFG 3D channel generator (Grid generator = dfg_3d_channel).
 ifem_add_test(NAME fluid_dfg_3d_mesh SOURCE dfg_3d_mesh.cc COMPONENTS base)
 # boundary-condition tests (doc/fluid.md, "Boundary conditions: how they

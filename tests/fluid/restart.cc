@@ -9,8 +9,12 @@
 // The statistics.csv of (b) must equal that of (a) in every column but the
 // wall time, to 1e-9 relative (they are identical up to round-off of the
 // same operations: the restart continues bit-for-bit), with one row per
-// step. Then a restart with another time step must be refused, naming it.
-//   restart PRM
+// step.
+//   (c) a restart with another time step (tests/fluid/restart_new_dt.prm:
+//       u = (t, 0) everywhere, which BDF2 reproduces exactly at any step
+//       ratio): dt 0.1 to t = 0.3, then dt 0.05 to t = 0.5 in the same
+//       Output directory. Every row's probe u must equal its time, to 1e-9.
+//   restart DFG_PRM NEW_DT_PRM
 #include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
 #include <ifem/fluid/fluid_problem.h>
@@ -28,20 +32,11 @@ using namespace dealii;
 
 using ifem_tests::read_csv;
 
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
 void
-run(const std::string                                      &prm_file,
-    const std::vector<std::pair<std::string, std::string>> &extra)
+run_prm(const std::string &prm_file, const Overrides &overrides)
 {
-  std::vector<std::pair<std::string, std::string>> overrides
-    = {{"Mesh/Global refinements", "1"},
-       {"Mesh/Local refinement boxes", "0.1,0.1 : 0.4,0.3 : 1"},
-       {"Time stepping/Time step", "0.02"},
-       {"Output/Write fields", "false"},
-       // A kept Jacobian is not part of the checkpoint (a restart starts
-       // with a new one, which changes the Newton iterates below the
-       // tolerance), so bit-for-bit needs a new Jacobian every iteration.
-       {"Nonlinear solver/Jacobian reuse", "0"}};
-  overrides.insert(overrides.end(), extra.begin(), extra.end());
   ParameterHandler prm;
   ifem::declare_top_level_parameters(prm);
   ifem::fluid::FluidProblem<2>::declare_parameters(prm);
@@ -61,14 +56,31 @@ run(const std::string                                      &prm_file,
   std::cout.rdbuf(stdout_buffer);
 }
 
+void
+run(const std::string &prm_file, const Overrides &extra)
+{
+  Overrides overrides
+    = {{"Mesh/Global refinements", "1"},
+       {"Mesh/Local refinement boxes", "0.1,0.1 : 0.4,0.3 : 1"},
+       {"Time stepping/Time step", "0.02"},
+       {"Output/Write fields", "false"},
+       // A kept Jacobian is not part of the checkpoint (a restart starts
+       // with a new one, which changes the Newton iterates below the
+       // tolerance), so bit-for-bit needs a new Jacobian every iteration.
+       {"Nonlinear solver/Jacobian reuse", "0"}};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  run_prm(prm_file, overrides);
+}
+
 int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  if (argc < 2)
+  if (argc < 3)
     return 1;
-  const std::string prm = argv[1];
+  const std::string prm        = argv[1];
+  const std::string new_dt_prm = argv[2];
 
   // (a) 12 steps at once.
   run(prm,
@@ -84,22 +96,12 @@ main(int argc, char **argv)
        {"Time stepping/End time", "0.24"},
        {"Output/Restart", "true"}});
 
-  // A restart with another dt is bad input naming the entry.
-  bool refused = false;
-  try
-    {
-      run(prm,
-          {{"Output/Output directory", "restarted"},
-           {"Time stepping/Time step", "0.01"},
-           {"Time stepping/End time", "0.24"},
+  // (c) dt 0.1 to t = 0.3, then dt 0.05 to t = 0.5.
+  run_prm(new_dt_prm, {});
+  run_prm(new_dt_prm,
+          {{"Time stepping/Time step", "0.05"},
+           {"Time stepping/End time", "0.5"},
            {"Output/Restart", "true"}});
-    }
-  catch (const ifem::InputError &e)
-    {
-      refused = std::string(e.what()).find("Time stepping/Time step")
-                != std::string::npos;
-    }
-  ifem_tests::check("restart with another dt is refused, naming it", refused);
 
   if (root)
     {
@@ -126,6 +128,20 @@ main(int argc, char **argv)
                 << std::endl;
       std::cerr << "max relative difference " << max_rel << std::endl;
       ifem_tests::check_close("restart = uninterrupted run", max_rel, 0, 1e-9);
+
+      auto c = read_csv("new-dt/statistics.csv");
+      ifem_tests::check("3 + 4 rows across the change of dt",
+                        c["step"].size() == 7);
+      ifem_tests::check_close("last time", c["time"].back(), 0.5, 1e-12);
+      double max_error = 0;
+      for (unsigned int i = 0; i < c["time"].size(); ++i)
+        for (const std::string probe : {"centre_u", "corner_u"})
+          max_error = std::max(max_error, std::abs(c[probe][i] - c["time"][i]));
+      std::cout << "u = (t, 0) across dt 0.1 -> 0.05: "
+                << (max_error <= 1e-9 ? "exact to 1e-9" : "NOT EXACT")
+                << std::endl;
+      std::cerr << "max |u - t| " << max_error << std::endl;
+      ifem_tests::check_close("u = t across the change of dt", max_error, 0, 1e-9);
     }
   return ifem_tests::exit_code();
 }

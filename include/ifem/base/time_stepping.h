@@ -55,6 +55,16 @@ namespace ifem
      */
     std::array<double, 3>
     bdf_coefficients(const unsigned int step) const;
+
+    /**
+     * The coefficients of variable-step BDF2 for a step dt following one
+     * of dt_old, with du/dt ~ (a_0 u^{n+1} + a_1 u^n + a_2 u^{n-1}) / dt and
+     * w = dt / dt_old: a_0 = (1 + 2w)/(1 + w), a_1 = -(1 + w), a_2 = w^2/(1
+     * + w). They differentiate quadratics in t exactly; w = 1 gives (3/2,
+     * -2, 1/2).
+     */
+    static std::array<double, 3>
+    bdf2_coefficients(const double dt, const double dt_old);
   };
 
   /**

@@ -284,7 +284,10 @@ namespace ifem
        * so results agree to solver tolerance). The external force and the
        * extra mass are not part of the checkpoint: set them again. The
        * `Time stepping/Time step` must be the checkpoint's dt (an
-       * InputError names both otherwise), as must the `Mesh` coarse mesh.
+       * InputError names both otherwise) unless @p allow_new_dt: then the
+       * first step after the restart is variable-step BDF2
+       * (TimeStepping::bdf2_coefficients()) from the checkpoint's dt to the
+       * new one. The `Mesh` coarse mesh must be the checkpoint's.
        *
        * @code
        *   ns.save(dir + "/checkpoint");          // every n steps
@@ -300,7 +303,7 @@ namespace ifem
       void
       save(const std::string &prefix) const;
       void
-      load(const std::string &prefix);
+      load(const std::string &prefix, const bool allow_new_dt = false);
       /** @} */
 
       /**
