@@ -1687,7 +1687,10 @@ namespace ifem
               for (unsigned int i = 0; i < sd.u_old.size(); ++i)
                 out << sd.u_old[i] << "\n";
             }
-          out << "end\n";
+          // The solids' DoFs are numbered by subdomain (parallel::shared),
+          // so the vectors above are in an order of this number of ranks.
+          out << "end\n"
+              << "ranks " << Utilities::MPI::n_mpi_processes(comm) << "\n";
           AssertThrow(out,
                       ExcMessage("fsi: cannot write " + prefix + ".fsi.tmp"));
         }
@@ -1749,6 +1752,15 @@ namespace ifem
       in >> key;
       if (key != "end")
         throw bad("it is incomplete");
+      // (checkpoints before session 5 end at "end")
+      unsigned int n_ranks = 0;
+      if (in >> key >> n_ranks && key == "ranks"
+          && n_ranks != Utilities::MPI::n_mpi_processes(comm))
+        throw bad("it was written on " + std::to_string(n_ranks)
+                  + " rank(s); the solids' vectors are in that run's DoF "
+                    "order, so restart it on " + std::to_string(n_ranks)
+                  + " rank(s), not "
+                  + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
       locate_solids();
       // keep the rows up to the checkpoint, drop those a run written past
       // it may have left

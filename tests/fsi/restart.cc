@@ -10,7 +10,11 @@
 // statistics.csv of (b) must equal that of (a) in every column but the wall
 // time, to 1e-9 relative (the restart repeats the same operations on the
 // same data), with one row per step 0..12.
+//   (d) a checkpoint of another number of ranks (the solids' DoF order
+//       depends on it) is refused, naming the file and both counts: the
+//       ranks line of (b)'s checkpoint is changed to one more rank.
 //   restart PRM
+#include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
 #include <ifem/fsi/fsi_problem.h>
 
@@ -107,5 +111,49 @@ main(int argc, char **argv)
            {"Output/Restart", "true"}});
       compare(full, part);
     }
+
+  const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const std::string  fsi_file = "restarted-explicit/checkpoint.fsi";
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      std::ifstream      in(fsi_file);
+      std::ostringstream text_out;
+      std::string        line;
+      bool               found = false;
+      while (std::getline(in, line))
+        {
+          if (line == "ranks " + std::to_string(n_ranks))
+            {
+              line  = "ranks " + std::to_string(n_ranks + 1);
+              found = true;
+            }
+          text_out << line << "\n";
+        }
+      in.close();
+      ifem_tests::check("the checkpoint names its number of ranks", found);
+      std::ofstream(fsi_file) << text_out.str();
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  std::string message;
+  try
+    {
+      run(text,
+          {{"Output/Output directory", "restarted-explicit"},
+           {"Time stepping/End time", "0.3"},
+           {"Output/Restart", "true"}});
+    }
+  catch (const ifem::InputError &e)
+    {
+      message = e.what();
+    }
+  const bool named
+    = message.find("checkpoint.fsi") != std::string::npos
+      && message.find(std::to_string(n_ranks + 1) + " rank(s)")
+           != std::string::npos;
+  std::cout << "restart from a checkpoint of another number of ranks: "
+            << (named ? "refused, naming the file and the ranks" : "NOT refused")
+            << std::endl;
+  std::cerr << message << std::endl;
+  ifem_tests::check("a checkpoint of other ranks is refused", named);
   return ifem_tests::exit_code();
 }
