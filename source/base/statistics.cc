@@ -13,8 +13,8 @@
 namespace ifem
 {
   Statistics::Statistics(const MPI_Comm comm, const std::string &filename)
-    : comm(comm)
-    , filename(filename)
+      : comm(comm)
+      , filename(filename)
   {}
 
   void
@@ -84,8 +84,17 @@ namespace ifem
     if (rows.empty())
       return std::numeric_limits<double>::quiet_NaN();
     const auto it = rows.back().find(column);
-    return it == rows.back().end() ? std::numeric_limits<double>::quiet_NaN() :
-                                     it->second;
+    return it == rows.back().end() ? std::numeric_limits<double>::quiet_NaN()
+                                   : it->second;
+  }
+
+  double
+  Statistics::value(const unsigned int row, const std::string &column) const
+  {
+    AssertIndexRange(row, rows.size());
+    const auto it = rows[row].find(column);
+    return it == rows[row].end() ? std::numeric_limits<double>::quiet_NaN()
+                                 : it->second;
   }
 
   unsigned int

@@ -120,7 +120,12 @@ namespace ifem
           // run written past it may have left.
           statistics->read(output.file("statistics.csv"));
           statistics->truncate(ns->step_number());
-          // The field files written so far stay in the series.
+          // The field files written so far stay in the series, at the
+          // times of their rows (the dt may have changed at a restart).
+          std::map<unsigned int, double> step_time = {{0, 0.}};
+          for (unsigned int r = 0; r < statistics->n_rows(); ++r)
+            step_time[static_cast<unsigned int>(statistics->value(r, "step"))]
+              = statistics->value(r, "time");
           if (output.write_fields && output.interval > 0)
             for (unsigned int s = 0; s <= ns->step_number();
                  s += output.interval)
@@ -128,7 +133,9 @@ namespace ifem
                 const std::string name
                   = "solution-" + Utilities::int_to_string(s, 4) + ".pvtu";
                 if (std::filesystem::exists(output.file(name)))
-                  record.add(s * params.time.dt, name);
+                  record.add(step_time.count(s) ? step_time[s]
+                                                : s * params.time.dt,
+                             name);
               }
           if (Utilities::MPI::this_mpi_process(comm) == 0)
             std::cout << "restart from '" << checkpoint << "' at step "
@@ -180,8 +187,8 @@ namespace ifem
           while (ns->time() < end_time - eps)
             {
               const unsigned int step = ns->step_number() + 1;
-              Timer     step_timer(comm, true);
-              SolveInfo info;
+              Timer              step_timer(comm, true);
+              SolveInfo          info;
               try
                 {
                   info = ns->advance();

@@ -13,7 +13,8 @@
 //   (c) a restart with another time step (tests/fluid/restart_new_dt.prm:
 //       u = (t, 0) everywhere, which BDF2 reproduces exactly at any step
 //       ratio): dt 0.1 to t = 0.3, then dt 0.05 to t = 0.5 in the same
-//       Output directory. Every row's probe u must equal its time, to 1e-9.
+//       Output directory. Every row's probe u must equal its time, to 1e-9,
+//       and solution.pvd must list the field files at their own times.
 //   restart DFG_PRM NEW_DT_PRM
 #include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
@@ -141,7 +142,29 @@ main(int argc, char **argv)
                 << (max_error <= 1e-9 ? "exact to 1e-9" : "NOT EXACT")
                 << std::endl;
       std::cerr << "max |u - t| " << max_error << std::endl;
-      ifem_tests::check_close("u = t across the change of dt", max_error, 0, 1e-9);
+      ifem_tests::check_close("u = t across the change of dt",
+                              max_error,
+                              0,
+                              1e-9);
+
+      std::ifstream       pvd("new-dt/solution.pvd");
+      std::string         line;
+      std::vector<double> times;
+      while (std::getline(pvd, line))
+        {
+          const auto at = line.find("timestep=\"");
+          if (at != std::string::npos)
+            times.push_back(std::stod(line.substr(at + 10)));
+        }
+      const std::vector<double> expected
+        = {0, 0.1, 0.2, 0.3, 0.35, 0.4, 0.45, 0.5};
+      bool same = times.size() == expected.size();
+      for (unsigned int i = 0; same && i < times.size(); ++i)
+        same = std::abs(times[i] - expected[i]) < 1e-12;
+      std::cout << "solution.pvd across the change of dt: "
+                << (same ? "0, 0.1, 0.2, 0.3, 0.35, ..., 0.5" : "WRONG TIMES")
+                << std::endl;
+      ifem_tests::check("solution.pvd times across the change of dt", same);
     }
   return ifem_tests::exit_code();
 }

@@ -39,6 +39,10 @@ namespace ifem
     double
     last_value(const std::string &column) const;
 
+    /** The value of @p column in finished row @p row (NaN if unset). */
+    double
+    value(const unsigned int row, const std::string &column) const;
+
     /** Number of finished rows. */
     unsigned int
     n_rows() const;
