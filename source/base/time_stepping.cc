@@ -33,15 +33,15 @@ namespace ifem
   {
     prm.enter_subsection("Time stepping");
     const std::string s = prm.get("Scheme");
-    scheme   = s == "steady" ? Scheme::steady :
-               s == "bdf1"   ? Scheme::bdf1 :
-                               Scheme::bdf2;
-    dt       = prm.get_double("Time step");
-    end_time = prm.get_double("End time");
+    scheme              = s == "steady" ? Scheme::steady
+                          : s == "bdf1" ? Scheme::bdf1
+                                        : Scheme::bdf2;
+    dt                  = prm.get_double("Time step");
+    end_time            = prm.get_double("End time");
     prm.leave_subsection();
     if (!is_steady() && !(dt > 0))
-      throw InputError("Time stepping/Time step must be positive, not " +
-                       std::to_string(dt));
+      throw InputError("Time stepping/Time step must be positive, not "
+                       + std::to_string(dt));
   }
 
   unsigned int
@@ -120,8 +120,8 @@ namespace ifem
       }
     ok = Utilities::MPI::min(ok, MPI_COMM_WORLD);
     if (!ok)
-      throw InputError("Output/Output directory: cannot create '" + directory +
-                       "'");
+      throw InputError("Output/Output directory: cannot create '" + directory
+                       + "'");
   }
 
   std::string

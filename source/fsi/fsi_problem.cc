@@ -1758,8 +1758,8 @@ namespace ifem
           && n_ranks != Utilities::MPI::n_mpi_processes(comm))
         throw bad("it was written on " + std::to_string(n_ranks)
                   + " rank(s); the solids' vectors are in that run's DoF "
-                    "order, so restart it on " + std::to_string(n_ranks)
-                  + " rank(s), not "
+                    "order, so restart it on "
+                  + std::to_string(n_ranks) + " rank(s), not "
                   + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
       locate_solids();
       // keep the rows up to the checkpoint, drop those a run written past

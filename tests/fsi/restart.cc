@@ -112,7 +112,7 @@ main(int argc, char **argv)
       compare(full, part);
     }
 
-  const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const std::string  fsi_file = "restarted-explicit/checkpoint.fsi";
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     {
@@ -146,12 +146,12 @@ main(int argc, char **argv)
     {
       message = e.what();
     }
-  const bool named
-    = message.find("checkpoint.fsi") != std::string::npos
-      && message.find(std::to_string(n_ranks + 1) + " rank(s)")
-           != std::string::npos;
+  const bool named = message.find("checkpoint.fsi") != std::string::npos
+                     && message.find(std::to_string(n_ranks + 1) + " rank(s)")
+                          != std::string::npos;
   std::cout << "restart from a checkpoint of another number of ranks: "
-            << (named ? "refused, naming the file and the ranks" : "NOT refused")
+            << (named ? "refused, naming the file and the ranks"
+                      : "NOT refused")
             << std::endl;
   std::cerr << message << std::endl;
   ifem_tests::check("a checkpoint of other ranks is refused", named);

@@ -73,8 +73,8 @@ namespace ifem
    */
   struct OutputParameters
   {
-    std::string  directory = "output";
-    unsigned int interval  = 1;
+    std::string  directory    = "output";
+    unsigned int interval     = 1;
     bool         write_fields = true;
 
     static void
