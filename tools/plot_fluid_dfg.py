@@ -113,7 +113,7 @@ def main_3d(args):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("runs", nargs="+", help="LABEL=DIR")
+    parser.add_argument("runs", nargs="*", help="LABEL=DIR")
     parser.add_argument("--from", dest="t_from", type=float, default=6.0)
     parser.add_argument("--from-run", action="append", default=[],
                         help="LABEL=T: evaluate that run over t >= T")

@@ -56,7 +56,7 @@ ifem_add_test(NAME fluid_dfg_2d1_coarse SOURCE dfg_check.cc COMPONENTS base flui
 ifem_add_test(NAME fluid_dfg_2d1 SOURCE dfg_check.cc COMPONENTS base fluid
   ARGS 2d1 ${CMAKE_SOURCE_DIR}/prm/dfg_2d1.prm 0.005 0.05 0.005 LABELS benchmark TIMEOUT 3600)
 ifem_add_test(NAME fluid_dfg_2d2 SOURCE dfg_check.cc COMPONENTS base fluid
-  ARGS 2d2 ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm 6 LABELS benchmark TIMEOUT 7200)
+  ARGS 2d2 ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm 7 LABELS benchmark TIMEOUT 14400)
 # DFG 3D-1Z (prm/dfg_3d1z.prm, level 2): cD, cL and dp inside the 1996
 # bands, 1 and 2 ranks (doc/fluid.md).
 ifem_add_test(NAME fluid_dfg_3d1z SOURCE dfg_check.cc COMPONENTS base fluid
