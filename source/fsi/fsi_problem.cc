@@ -29,6 +29,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -38,6 +39,28 @@ namespace ifem
   {
     namespace
     {
+      /**
+       * The solid's nodes in the order of their x DoF in
+       * Solid::rank_independent_dof_order(): entry c is the node written
+       * c-th to a checkpoint.
+       */
+      template <int dim>
+      std::vector<unsigned int>
+      rank_independent_node_order(const solid::Solid<dim> &solid)
+      {
+        const auto  dof_order = solid.rank_independent_dof_order();
+        const auto &node_dofs = solid.node_dof_indices();
+        std::vector<unsigned int> nodes(node_dofs.size());
+        std::iota(nodes.begin(), nodes.end(), 0u);
+        std::sort(nodes.begin(),
+                  nodes.end(),
+                  [&](const unsigned int a, const unsigned int b) {
+                    return dof_order[node_dofs[a][0]]
+                           < dof_order[node_dofs[b][0]];
+                  });
+        return nodes;
+      }
+
       std::string
       trim(const std::string &s)
       {
@@ -1675,22 +1698,31 @@ namespace ifem
             {
               const SolidData &sd = *sp;
               const auto      &u  = sd.solid->displacement();
+              // The solids' DoFs are numbered by subdomain (parallel::
+              // shared): write them, and the nodes, in the solid's
+              // rank-independent order, so that another number of ranks
+              // can continue the run.
+              const auto dof_order  = sd.solid->rank_independent_dof_order();
+              const auto node_order = rank_independent_node_order(*sd.solid);
               out << sd.name << " " << u.size() << " " << sd.v.size() << "\n";
-              for (unsigned int i = 0; i < u.size(); ++i)
-                out << u[i] << "\n";
+              for (const auto *vec : {&u, &sd.u_old})
+                {
+                  std::vector<double> w(vec->size());
+                  for (unsigned int i = 0; i < vec->size(); ++i)
+                    w[dof_order[i]] = (*vec)[i];
+                  for (const double x : w)
+                    out << x << "\n";
+                }
               for (const auto *vs : {&sd.v, &sd.v_old})
-                for (const auto &x : *vs)
+                for (const unsigned int n : node_order)
                   for (unsigned int d = 0; d < dim; ++d)
-                    out << x[d] << "\n";
+                    out << (*vs)[n][d] << "\n";
               for (unsigned int d = 0; d < dim; ++d)
                 out << sd.velocity_integral[d] << "\n";
-              for (unsigned int i = 0; i < sd.u_old.size(); ++i)
-                out << sd.u_old[i] << "\n";
             }
-          // The solids' DoFs are numbered by subdomain (parallel::shared),
-          // so the vectors above are in an order of this number of ranks.
           out << "end\n"
-              << "ranks " << Utilities::MPI::n_mpi_processes(comm) << "\n";
+              << "ranks " << Utilities::MPI::n_mpi_processes(comm) << "\n"
+              << "order rank-independent\n";
           AssertThrow(out,
                       ExcMessage("fsi: cannot write " + prefix + ".fsi.tmp"));
         }
@@ -1724,43 +1756,122 @@ namespace ifem
       if (!in || n != solids.size())
         throw bad("it holds " + std::to_string(n) + " solids, FSI/Solids "
                   + std::to_string(solids.size()));
-      for (auto &sp : solids)
+      // The values as written; their order is known only at the end of the
+      // file.
+      struct Values
+      {
+        std::vector<double> u, u_old, v, v_old;
+        Tensor<1, dim>      velocity_integral;
+      };
+      std::vector<Values> values(solids.size());
+      std::string         layout_of_old_files;
+      for (unsigned int s = 0; s < solids.size(); ++s)
         {
-          SolidData   &sd = *sp;
+          SolidData   &sd = *solids[s];
+          Values      &w  = values[s];
           std::string  name;
           unsigned int n_u = 0, n_v = 0;
           in >> name >> n_u >> n_v;
-          Vector<double> u(sd.solid->displacement().size());
-          if (name != sd.name || n_u != u.size() || n_v != sd.v.size())
+          const unsigned int n_dofs = sd.solid->displacement().size();
+          if (name != sd.name || n_u != n_dofs || n_v != sd.v.size())
             throw bad("solid '" + name + "' (" + std::to_string(n_u)
                       + " DoFs) does not match solid '" + sd.name + "' ("
-                      + std::to_string(u.size()) + " DoFs)");
-          for (unsigned int i = 0; i < n_u; ++i)
-            in >> u[i];
-          for (auto *vs : {&sd.v, &sd.v_old})
-            for (auto &x : *vs)
-              for (unsigned int d = 0; d < dim; ++d)
-                in >> x[d];
+                      + std::to_string(n_dofs) + " DoFs)");
+          w.u.resize(n_u);
+          w.u_old.resize(n_u);
+          w.v.resize(n_v * dim);
+          w.v_old.resize(n_v * dim);
+          // Before session 6: u, v, v_old, velocity_integral, u_old; since:
+          // u, u_old, v, v_old, velocity_integral. Both are read as the
+          // later one and rearranged below if the file is an old one.
+          for (auto *vec : {&w.u, &w.u_old, &w.v, &w.v_old})
+            for (double &x : *vec)
+              in >> x;
           for (unsigned int d = 0; d < dim; ++d)
-            in >> sd.velocity_integral[d];
+            in >> w.velocity_integral[d];
+        }
+      in >> key;
+      if (!in || key != "end")
+        throw bad("it is incomplete");
+      // (checkpoints before session 5 end at "end", before session 6 at
+      // "ranks N")
+      unsigned int n_ranks = 0;
+      std::string  order;
+      if (in >> key >> n_ranks && key == "ranks")
+        in >> key >> order;
+      const bool rank_independent = key == "order" && order == "rank-independent";
+      if (!rank_independent && n_ranks != 0
+          && n_ranks != Utilities::MPI::n_mpi_processes(comm))
+        throw bad("it was written on " + std::to_string(n_ranks)
+                  + " rank(s) without the line 'order rank-independent': "
+                    "the solids' vectors are in that run's DoF order, so "
+                    "restart it on "
+                  + std::to_string(n_ranks) + " rank(s), not "
+                  + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
+      for (unsigned int s = 0; s < solids.size(); ++s)
+        {
+          SolidData         &sd    = *solids[s];
+          Values            &w     = values[s];
+          const unsigned int n_u   = w.u.size();
+          const unsigned int n_v   = sd.v.size();
+          std::vector<double> file(w.u);
+          for (const auto *vec : {&w.u_old, &w.v, &w.v_old})
+            file.insert(file.end(), vec->begin(), vec->end());
+          for (unsigned int d = 0; d < dim; ++d)
+            file.push_back(w.velocity_integral[d]);
+          // the file's sequence, cut into the fields of its layout
+          auto take = [&file, pos = std::size_t(0)](const std::size_t n) mutable {
+            std::vector<double> part(file.begin() + pos,
+                                     file.begin() + pos + n);
+            pos += n;
+            return part;
+          };
+          if (rank_independent)
+            {
+              w.u     = take(n_u);
+              w.u_old = take(n_u);
+              w.v     = take(n_v * dim);
+              w.v_old = take(n_v * dim);
+            }
+          else
+            {
+              w.u     = take(n_u);
+              w.v     = take(n_v * dim);
+              w.v_old = take(n_v * dim);
+              const auto vi = take(dim);
+              w.u_old = take(n_u);
+              for (unsigned int d = 0; d < dim; ++d)
+                w.velocity_integral[d] = vi[d];
+            }
+          std::vector<types::global_dof_index> dof_order(n_u);
+          std::vector<unsigned int>            node_order(n_v);
+          if (rank_independent)
+            {
+              dof_order  = sd.solid->rank_independent_dof_order();
+              node_order = rank_independent_node_order(*sd.solid);
+            }
+          else
+            {
+              std::iota(dof_order.begin(), dof_order.end(), 0);
+              std::iota(node_order.begin(), node_order.end(), 0);
+            }
+          Vector<double> u(n_u);
           sd.u_old.reinit(n_u);
           for (unsigned int i = 0; i < n_u; ++i)
-            in >> sd.u_old[i];
+            {
+              u[i]        = w.u[dof_order[i]];
+              sd.u_old[i] = w.u_old[dof_order[i]];
+            }
+          for (unsigned int c = 0; c < n_v; ++c)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                sd.v[node_order[c]][d]     = w.v[c * dim + d];
+                sd.v_old[node_order[c]][d] = w.v_old[c * dim + d];
+              }
+          sd.velocity_integral = w.velocity_integral;
           sd.solid->set_displacement(u);
           sd.solid->set_nodal_velocities(sd.v);
         }
-      in >> key;
-      if (key != "end")
-        throw bad("it is incomplete");
-      // (checkpoints before session 5 end at "end")
-      unsigned int n_ranks = 0;
-      if (in >> key >> n_ranks && key == "ranks"
-          && n_ranks != Utilities::MPI::n_mpi_processes(comm))
-        throw bad("it was written on " + std::to_string(n_ranks)
-                  + " rank(s); the solids' vectors are in that run's DoF "
-                    "order, so restart it on "
-                  + std::to_string(n_ranks) + " rank(s), not "
-                  + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
       locate_solids();
       // keep the rows up to the checkpoint, drop those a run written past
       // it may have left

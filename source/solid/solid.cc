@@ -1229,6 +1229,27 @@ namespace ifem
     }
 
     template <int dim>
+    std::vector<types::global_dof_index>
+    Solid<dim>::rank_independent_dof_order() const
+    {
+      const auto invalid = numbers::invalid_dof_index;
+      std::vector<types::global_dof_index> order(dof_handler.n_dofs(),
+                                                 invalid);
+      std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+      types::global_dof_index              next = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(cell_dofs);
+          for (const auto g : cell_dofs)
+            if (order[g] == invalid)
+              order[g] = next++;
+        }
+      AssertThrow(next == order.size(),
+                  ExcMessage("solid: a DoF belongs to no cell"));
+      return order;
+    }
+
+    template <int dim>
     unsigned int
     Solid<dim>::n_nodes() const
     {

@@ -10,10 +10,18 @@
 // statistics.csv of (b) must equal that of (a) in every column but the wall
 // time, to 1e-9 relative (the restart repeats the same operations on the
 // same data), with one row per step 0..12.
-//   (d) a checkpoint of another number of ranks (the solids' DoF order
-//       depends on it) is refused, naming the file and both counts: the
-//       ranks line of (b)'s checkpoint is changed to one more rank.
-//   restart PRM
+//   (d) a checkpoint of another number of ranks written in that run's own
+//       solid DoF order (the files before the line 'order
+//       rank-independent') is refused, naming the file and both counts:
+//       (b)'s checkpoint without that line and with one more rank.
+//   (e) with SHARED and FLAG_PRM (prm/turek_hron_fsi1.prm): the 1-rank run
+//       leaves in SHARED 10 steps of FSI1 on a coarse fluid mesh and the
+//       checkpoint of its first 5; the 2-rank run (a ctest fixture after
+//       it) continues that checkpoint to 10 steps on 2 ranks and compares
+//       with the 1-rank run to 1e-8 relative (1 and 2 ranks differ in the
+//       order of sums); columns below 1e-6 (the transfer balance checks,
+//       round-off of 1e-12 and less) to 1e-14 absolute.
+//   restart PRM [SHARED FLAG_PRM]
 #include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
 #include <ifem/fsi/fsi_problem.h>
@@ -22,6 +30,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -35,31 +44,50 @@ using ifem_tests::read_csv;
 
 namespace
 {
+  using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+  // a kept Jacobian is not part of the fluid's checkpoint
+  const Overrides disc_case = {{"Mesh/Global refinements", "4"},
+                               {"disc/Mesh/Global refinements", "2"},
+                               {"Time stepping/Time step", "0.02"},
+                               {"Output/Write fields", "false"},
+                               {"Nonlinear solver/Jacobian reuse", "0"}};
+  // FSI1 on a coarse fluid mesh: unlike the disc's, the flag's DoFs are
+  // numbered differently on 1 and 2 ranks (checked: read in the writing
+  // run's order, the restart's drag is 5 % off in its first step).
+  const Overrides flag_case = {{"Mesh/Global refinements", "1"},
+                               {"Mesh/Local refinement boxes", ""},
+                               {"Output/Write fields", "false"},
+                               {"Nonlinear solver/Jacobian reuse", "0"}};
+
   void
-  run(const std::string                                      &text,
-      const std::vector<std::pair<std::string, std::string>> &extra)
+  run(const std::string &text,
+      const Overrides   &extra,
+      const Overrides   &base = disc_case)
   {
-    std::vector<std::pair<std::string, std::string>> overrides
-      = {{"Mesh/Global refinements", "4"},
-         {"disc/Mesh/Global refinements", "2"},
-         {"Time stepping/Time step", "0.02"},
-         {"Output/Write fields", "false"},
-         // a kept Jacobian is not part of the fluid's checkpoint
-         {"Nonlinear solver/Jacobian reuse", "0"}};
+    Overrides overrides = base;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     ParameterHandler prm;
     ifem_tests::run_quietly<2>(prm, text, overrides);
   }
 
+  // Each column's differences relative to max(its largest value, floor):
+  // with a floor, columns of round-off (the transfer balance checks, zero
+  // in exact arithmetic) are compared absolutely.
   void
-  compare(const std::string &full, const std::string &restarted)
+  compare(const std::string &full,
+          const std::string &restarted,
+          const double       tolerance = 1e-9,
+          const double       floor     = 0,
+          const unsigned int rows      = 13)
   {
     if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
       return;
     auto a = read_csv(full + "/statistics.csv");
     auto b = read_csv(restarted + "/statistics.csv");
-    ifem_tests::check(full + ": 13 rows", a["step"].size() == 13);
-    ifem_tests::check(restarted + ": 13 rows", b["step"].size() == 13);
+    const std::string n = std::to_string(rows) + " rows";
+    ifem_tests::check(full + ": " + n, a["step"].size() == rows);
+    ifem_tests::check(restarted + ": " + n, b["step"].size() == rows);
     ifem_tests::check(restarted + ": same columns", a.size() == b.size());
     double max_rel = 0;
     for (const auto &[name, values] : a)
@@ -69,7 +97,7 @@ namespace
         const auto &other = b[name];
         ifem_tests::check(restarted + ": column " + name,
                           other.size() == values.size());
-        double scale = 0;
+        double scale = floor;
         for (const double x : values)
           scale = std::max(scale, std::abs(x));
         for (unsigned int i = 0; i < values.size() && i < other.size(); ++i)
@@ -79,9 +107,10 @@ namespace
     std::cout << restarted << ": max relative difference to " << full
               << " (all columns but wall_time) "
               << (max_rel < 1e-12 ? std::string("< 1e-12")
-                                  : std::to_string(max_rel))
+                                  : (max_rel < 1e-8 ? std::string("< 1e-8")
+                                                    : std::to_string(max_rel)))
               << std::endl;
-    ifem_tests::check_close(restarted + " = " + full, max_rel, 0, 1e-9);
+    ifem_tests::check_close(restarted + " = " + full, max_rel, 0, tolerance);
   }
 } // namespace
 
@@ -91,7 +120,21 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   if (argc < 2)
     return 1;
-  const std::string text = ifem::read_file(argv[1]);
+  const std::string  text    = ifem::read_file(argv[1]);
+  const std::string  shared  = argc > 3 ? argv[2] : "";
+  const std::string  flag    = argc > 3 ? ifem::read_file(argv[3]) : "";
+  const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const auto copy = [root](const std::string &from, const std::string &to) {
+    if (root)
+      {
+        std::filesystem::remove_all(to);
+        std::filesystem::copy(from,
+                              to,
+                              std::filesystem::copy_options::recursive);
+      }
+    MPI_Barrier(MPI_COMM_WORLD);
+  };
   for (const std::string scheme : {"explicit", "semi-implicit"})
     {
       const std::string full = "full-" + scheme, part = "restarted-" + scheme;
@@ -112,9 +155,34 @@ main(int argc, char **argv)
       compare(full, part);
     }
 
-  const unsigned int n_ranks  = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
-  const std::string  fsi_file = "restarted-explicit/checkpoint.fsi";
-  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+  // (e) FSI1, 10 steps of dt 0.04: on 1 rank uninterrupted and 5 steps with
+  // a checkpoint into SHARED, continued on more ranks.
+  if (!shared.empty() && n_ranks == 1)
+    {
+      std::filesystem::create_directories(shared);
+      run(flag,
+          {{"Output/Output directory", shared + "/full"},
+           {"Time stepping/End time", "0.4"}},
+          flag_case);
+      run(flag,
+          {{"Output/Output directory", shared + "/part"},
+           {"Time stepping/End time", "0.2"},
+           {"Output/Checkpoint interval", "5"}},
+          flag_case);
+    }
+  if (!shared.empty() && n_ranks > 1)
+    {
+      copy(shared + "/part", "cross-ranks");
+      run(flag,
+          {{"Output/Output directory", "cross-ranks"},
+           {"Time stepping/End time", "0.4"},
+           {"Output/Restart", "true"}},
+          flag_case);
+      compare(shared + "/full", "cross-ranks", 1e-8, 1e-6, 11);
+    }
+
+  const std::string fsi_file = "restarted-explicit/checkpoint.fsi";
+  if (root)
     {
       std::ifstream      in(fsi_file);
       std::ostringstream text_out;
@@ -127,6 +195,8 @@ main(int argc, char **argv)
               line  = "ranks " + std::to_string(n_ranks + 1);
               found = true;
             }
+          if (line == "order rank-independent")
+            continue;
           text_out << line << "\n";
         }
       in.close();

@@ -134,6 +134,18 @@ namespace ifem
       const std::vector<std::array<types::global_dof_index, dim>> &
       node_dof_indices() const;
 
+      /**
+       * For each DoF, its index in an order that does not depend on the
+       * number of MPI ranks: DoFs numbered as they are first met walking
+       * the active cells (the same cells in the same order on every rank
+       * and for every rank count, parallel::shared) and each cell's local
+       * DoFs. The DoF handler's own numbering goes by subdomain, so a
+       * checkpoint written in this order can be read on another number of
+       * ranks.
+       */
+      std::vector<types::global_dof_index>
+      rank_independent_dof_order() const;
+
       /** x_a = X_a + u_a. */
       std::vector<Point<dim>>
       current_positions() const;
