@@ -1764,7 +1764,6 @@ namespace ifem
         Tensor<1, dim>      velocity_integral;
       };
       std::vector<Values> values(solids.size());
-      std::string         layout_of_old_files;
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
           SolidData   &sd = *solids[s];
@@ -1799,7 +1798,8 @@ namespace ifem
       std::string  order;
       if (in >> key >> n_ranks && key == "ranks")
         in >> key >> order;
-      const bool rank_independent = key == "order" && order == "rank-independent";
+      const bool rank_independent
+        = key == "order" && order == "rank-independent";
       if (!rank_independent && n_ranks != 0
           && n_ranks != Utilities::MPI::n_mpi_processes(comm))
         throw bad("it was written on " + std::to_string(n_ranks)
@@ -1810,22 +1810,23 @@ namespace ifem
                   + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
-          SolidData         &sd    = *solids[s];
-          Values            &w     = values[s];
-          const unsigned int n_u   = w.u.size();
-          const unsigned int n_v   = sd.v.size();
+          SolidData          &sd  = *solids[s];
+          Values             &w   = values[s];
+          const unsigned int  n_u = w.u.size();
+          const unsigned int  n_v = sd.v.size();
           std::vector<double> file(w.u);
           for (const auto *vec : {&w.u_old, &w.v, &w.v_old})
             file.insert(file.end(), vec->begin(), vec->end());
           for (unsigned int d = 0; d < dim; ++d)
             file.push_back(w.velocity_integral[d]);
           // the file's sequence, cut into the fields of its layout
-          auto take = [&file, pos = std::size_t(0)](const std::size_t n) mutable {
-            std::vector<double> part(file.begin() + pos,
-                                     file.begin() + pos + n);
-            pos += n;
-            return part;
-          };
+          auto take
+            = [&file, pos = std::size_t(0)](const std::size_t n) mutable {
+                std::vector<double> part(file.begin() + pos,
+                                         file.begin() + pos + n);
+                pos += n;
+                return part;
+              };
           if (rank_independent)
             {
               w.u     = take(n_u);
@@ -1835,11 +1836,11 @@ namespace ifem
             }
           else
             {
-              w.u     = take(n_u);
-              w.v     = take(n_v * dim);
-              w.v_old = take(n_v * dim);
+              w.u           = take(n_u);
+              w.v           = take(n_v * dim);
+              w.v_old       = take(n_v * dim);
               const auto vi = take(dim);
-              w.u_old = take(n_u);
+              w.u_old       = take(n_u);
               for (unsigned int d = 0; d < dim; ++d)
                 w.velocity_integral[d] = vi[d];
             }

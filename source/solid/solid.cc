@@ -1232,9 +1232,8 @@ namespace ifem
     std::vector<types::global_dof_index>
     Solid<dim>::rank_independent_dof_order() const
     {
-      const auto invalid = numbers::invalid_dof_index;
-      std::vector<types::global_dof_index> order(dof_handler.n_dofs(),
-                                                 invalid);
+      const auto                           invalid = numbers::invalid_dof_index;
+      std::vector<types::global_dof_index> order(dof_handler.n_dofs(), invalid);
       std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
       types::global_dof_index              next = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())

@@ -83,8 +83,8 @@ namespace
   {
     if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
       return;
-    auto a = read_csv(full + "/statistics.csv");
-    auto b = read_csv(restarted + "/statistics.csv");
+    auto              a = read_csv(full + "/statistics.csv");
+    auto              b = read_csv(restarted + "/statistics.csv");
     const std::string n = std::to_string(rows) + " rows";
     ifem_tests::check(full + ": " + n, a["step"].size() == rows);
     ifem_tests::check(restarted + ": " + n, b["step"].size() == rows);
