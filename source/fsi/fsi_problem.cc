@@ -1756,44 +1756,29 @@ namespace ifem
       if (!in || n != solids.size())
         throw bad("it holds " + std::to_string(n) + " solids, FSI/Solids "
                   + std::to_string(solids.size()));
-      // The values as written; their order is known only at the end of the
-      // file.
-      struct Values
-      {
-        std::vector<double> u, u_old, v, v_old;
-        Tensor<1, dim>      velocity_integral;
-      };
-      std::vector<Values> values(solids.size());
+      // Each solid's numbers as written; their layout is known only at the
+      // end of the file.
+      std::vector<std::vector<double>> written(solids.size());
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
-          SolidData   &sd = *solids[s];
-          Values      &w  = values[s];
-          std::string  name;
-          unsigned int n_u = 0, n_v = 0;
+          const SolidData &sd = *solids[s];
+          std::string      name;
+          unsigned int     n_u = 0, n_v = 0;
           in >> name >> n_u >> n_v;
           const unsigned int n_dofs = sd.solid->displacement().size();
           if (name != sd.name || n_u != n_dofs || n_v != sd.v.size())
             throw bad("solid '" + name + "' (" + std::to_string(n_u)
                       + " DoFs) does not match solid '" + sd.name + "' ("
                       + std::to_string(n_dofs) + " DoFs)");
-          w.u.resize(n_u);
-          w.u_old.resize(n_u);
-          w.v.resize(n_v * dim);
-          w.v_old.resize(n_v * dim);
-          // Before session 6: u, v, v_old, velocity_integral, u_old; since:
-          // u, u_old, v, v_old, velocity_integral. Both are read as the
-          // later one and rearranged below if the file is an old one.
-          for (auto *vec : {&w.u, &w.u_old, &w.v, &w.v_old})
-            for (double &x : *vec)
-              in >> x;
-          for (unsigned int d = 0; d < dim; ++d)
-            in >> w.velocity_integral[d];
+          written[s].resize(2 * n_u + (2 * n_v + 1) * dim);
+          for (double &x : written[s])
+            in >> x;
         }
       in >> key;
       if (!in || key != "end")
         throw bad("it is incomplete");
-      // (checkpoints before session 5 end at "end", before session 6 at
-      // "ranks N")
+      // The oldest files end at "end", the next ones at "ranks N"; both are
+      // in the writing run's DoF order and layout.
       unsigned int n_ranks = 0;
       std::string  order;
       if (in >> key >> n_ranks && key == "ranks")
@@ -1810,66 +1795,42 @@ namespace ifem
                   + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
-          SolidData          &sd  = *solids[s];
-          Values             &w   = values[s];
-          const unsigned int  n_u = w.u.size();
-          const unsigned int  n_v = sd.v.size();
-          std::vector<double> file(w.u);
-          for (const auto *vec : {&w.u_old, &w.v, &w.v_old})
-            file.insert(file.end(), vec->begin(), vec->end());
-          for (unsigned int d = 0; d < dim; ++d)
-            file.push_back(w.velocity_integral[d]);
-          // the file's sequence, cut into the fields of its layout
-          auto take
-            = [&file, pos = std::size_t(0)](const std::size_t n) mutable {
-                std::vector<double> part(file.begin() + pos,
-                                         file.begin() + pos + n);
-                pos += n;
-                return part;
-              };
-          if (rank_independent)
-            {
-              w.u     = take(n_u);
-              w.u_old = take(n_u);
-              w.v     = take(n_v * dim);
-              w.v_old = take(n_v * dim);
-            }
-          else
-            {
-              w.u           = take(n_u);
-              w.v           = take(n_v * dim);
-              w.v_old       = take(n_v * dim);
-              const auto vi = take(dim);
-              w.u_old       = take(n_u);
-              for (unsigned int d = 0; d < dim; ++d)
-                w.velocity_integral[d] = vi[d];
-            }
+          SolidData         &sd  = *solids[s];
+          const unsigned int n_u = sd.solid->displacement().size();
+          const unsigned int n_v = sd.v.size();
+          // Where each field starts: u, u_old, v, v_old, velocity_integral
+          // (rank-independent files) or u, v, v_old, velocity_integral,
+          // u_old (older ones).
+          const std::size_t u_at
+            = 0,
+            u_old_at = rank_independent ? n_u : n_u + (2 * n_v + 1) * dim,
+            v_at     = rank_independent ? 2 * n_u : n_u,
+            v_old_at = v_at + n_v * dim, vi_at = v_old_at + n_v * dim;
+          const double                        *w = written[s].data();
           std::vector<types::global_dof_index> dof_order(n_u);
           std::vector<unsigned int>            node_order(n_v);
+          std::iota(dof_order.begin(), dof_order.end(), 0);
+          std::iota(node_order.begin(), node_order.end(), 0u);
           if (rank_independent)
             {
               dof_order  = sd.solid->rank_independent_dof_order();
               node_order = rank_independent_node_order(*sd.solid);
             }
-          else
-            {
-              std::iota(dof_order.begin(), dof_order.end(), 0);
-              std::iota(node_order.begin(), node_order.end(), 0);
-            }
           Vector<double> u(n_u);
           sd.u_old.reinit(n_u);
           for (unsigned int i = 0; i < n_u; ++i)
             {
-              u[i]        = w.u[dof_order[i]];
-              sd.u_old[i] = w.u_old[dof_order[i]];
+              u[i]        = w[u_at + dof_order[i]];
+              sd.u_old[i] = w[u_old_at + dof_order[i]];
             }
           for (unsigned int c = 0; c < n_v; ++c)
             for (unsigned int d = 0; d < dim; ++d)
               {
-                sd.v[node_order[c]][d]     = w.v[c * dim + d];
-                sd.v_old[node_order[c]][d] = w.v_old[c * dim + d];
+                sd.v[node_order[c]][d]     = w[v_at + c * dim + d];
+                sd.v_old[node_order[c]][d] = w[v_old_at + c * dim + d];
               }
-          sd.velocity_integral = w.velocity_integral;
+          for (unsigned int d = 0; d < dim; ++d)
+            sd.velocity_integral[d] = w[vi_at + d];
           sd.solid->set_displacement(u);
           sd.solid->set_nodal_velocities(sd.v);
         }
