@@ -40,16 +40,17 @@ namespace ifem
     namespace
     {
       /**
-       * The solid's nodes in the order of their x DoF in
-       * Solid::rank_independent_dof_order(): entry c is the node written
+       * The solid's nodes in the order of their x DoF in @p dof_order
+       * (Solid::rank_independent_dof_order()): entry c is the node written
        * c-th to a checkpoint.
        */
       template <int dim>
       std::vector<unsigned int>
-      rank_independent_node_order(const solid::Solid<dim> &solid)
+      rank_independent_node_order(
+        const solid::Solid<dim>                    &solid,
+        const std::vector<types::global_dof_index> &dof_order)
       {
-        const auto  dof_order = solid.rank_independent_dof_order();
-        const auto &node_dofs = solid.node_dof_indices();
+        const auto               &node_dofs = solid.node_dof_indices();
         std::vector<unsigned int> nodes(node_dofs.size());
         std::iota(nodes.begin(), nodes.end(), 0u);
         std::sort(nodes.begin(),
@@ -1702,8 +1703,9 @@ namespace ifem
               // shared): write them, and the nodes, in the solid's
               // rank-independent order, so that another number of ranks
               // can continue the run.
-              const auto dof_order  = sd.solid->rank_independent_dof_order();
-              const auto node_order = rank_independent_node_order(*sd.solid);
+              const auto dof_order = sd.solid->rank_independent_dof_order();
+              const auto node_order
+                = rank_independent_node_order(*sd.solid, dof_order);
               out << sd.name << " " << u.size() << " " << sd.v.size() << "\n";
               for (const auto *vec : {&u, &sd.u_old})
                 {
@@ -1814,7 +1816,7 @@ namespace ifem
           if (rank_independent)
             {
               dof_order  = sd.solid->rank_independent_dof_order();
-              node_order = rank_independent_node_order(*sd.solid);
+              node_order = rank_independent_node_order(*sd.solid, dof_order);
             }
           Vector<double> u(n_u);
           sd.u_old.reinit(n_u);
