@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Turek-Hron FSI2: the tip displacement history and its periodic values.
 
-Usage: tools/plot_fsi2.py RUN_DIR [--from T] [--png FILE]
+Usage: tools/plot_fsi2.py RUN_DIR [--from T] [--windows DT] [--png FILE]
 Reads RUN_DIR/statistics.csv, prints for A_ux, A_uy, drag and lift the mean,
 the amplitude (max - min) / 2 and the frequency (upward crossings of the
 mean, interpolated in time) over t >= T (default: the last fifth, as the
 benchmark test fsi_turek_hron_fsi2 does), and with --png draws A_uy(t) and
 A_ux(t) against the published mean +- amplitude (reference-values.md).
+With --windows DT it also prints A_uy's amplitude over consecutive windows
+of length DT from t = 0, which shows whether the flapping still grows.
 """
 import csv, sys
 
@@ -17,6 +19,7 @@ run = sys.argv[1]
 args = sys.argv[2:]
 t_from = float(args[args.index("--from") + 1]) if "--from" in args else None
 png = args[args.index("--png") + 1] if "--png" in args else None
+windows = float(args[args.index("--windows") + 1]) if "--windows" in args else None
 rows = list(csv.DictReader(open(run + "/statistics.csv")))
 t = [float(r["time"]) for r in rows]
 if t_from is None:
@@ -43,6 +46,16 @@ for name, (m0, a0, f0) in PUBLISHED.items():
     print(f"| {name} | {m:.4g} ({m0:g}) | {a:.4g} ({a0:g}) | "
           f"{100 * (a - a0) / a0:+.1f} % | {f:.3f} ({f0:g}) | "
           f"{100 * (f - f0) / f0:+.1f} % |")
+
+if windows:
+    print("| t | A_uy amplitude [mm] |")
+    print("|---|---|")
+    t0 = 0.0
+    while t0 < t[-1]:
+        v = [float(r["A_uy"]) for ti, r in zip(t, rows) if t0 <= ti < t0 + windows]
+        if v:
+            print(f"| {t0:g}-{min(t0 + windows, t[-1]):g} | {500 * (max(v) - min(v)):.2f} |")
+        t0 += windows
 
 if png:
     import matplotlib
