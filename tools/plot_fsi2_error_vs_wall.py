@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Turek-Hron FSI2: error of the limit cycle against the wall time of the run.
 
-Usage: tools/plot_fsi2_error_vs_wall.py [-o PNG] LABEL=DIR:T_FROM ...
+Usage: tools/plot_fsi2_error_vs_wall.py [-o PNG] [LABEL=DIR:T_FROM ...]
+           [--point LABEL=STEPS:T_END:WALL:AMPLITUDE:FREQUENCY:DRAG_MEAN ...]
 
 For each run (DIR/statistics.csv of prm/turek_hron_fsi2.prm or a variant),
 over t >= T_FROM: the A_uy amplitude (max - min) / 2, the A_uy frequency
@@ -9,6 +10,8 @@ over t >= T_FROM: the A_uy amplitude (max - min) / 2, the A_uy frequency
 80.6e-3, 2.0 Hz and 208.83 (reference-values.md), over the wall time of the
 whole run (the sum of the wall_time column). Prints a Markdown table and
 draws |error| against wall time (default doc/figures/fsi2_error_vs_wall.png).
+--point adds a run by its recorded values (doc/benchmarks.md's table), for
+runs whose directories were on another machine.
 """
 import argparse
 import csv
@@ -37,7 +40,10 @@ def evaluate(directory, t_from):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("runs", nargs="+", help="LABEL=DIR:T_FROM")
+    parser.add_argument("runs", nargs="*", help="LABEL=DIR:T_FROM")
+    parser.add_argument("--point", action="append", default=[],
+                        help="LABEL=STEPS:T_END:WALL:AMPLITUDE:FREQUENCY:"
+                             "DRAG_MEAN")
     parser.add_argument("-o", "--output",
                         default="doc/figures/fsi2_error_vs_wall.png")
     args = parser.parse_args()
@@ -45,10 +51,19 @@ def main():
     print("| run | steps | t | wall | A_uy amplitude | err | frequency | err "
           "| drag mean | err |")
     print("|---|---|---|---|---|---|---|---|---|---|")
+    entries = []
+    for point in args.point:
+        label, rest = point.rsplit("=", 1)
+        steps, t_end, wall, amplitude, freq, drag = map(float, rest.split(":"))
+        entries.append((label, {"A_uy amplitude": amplitude,
+                                "A_uy frequency": freq, "drag mean": drag,
+                                "wall": wall, "steps": int(steps),
+                                "t_end": t_end}))
     for run in args.runs:
         label, rest = run.split("=", 1)
         directory, t_from = rest.rsplit(":", 1)
-        r = evaluate(directory, float(t_from))
+        entries.append((label, evaluate(directory, float(t_from))))
+    for label, r in entries:
         results.append((label, r))
         err = {k: r[k] / PUBLISHED[k] - 1 for k in PUBLISHED}
         print(f"| {label} | {r['steps']} | {r['t_end']:g} | {r['wall']:.0f} s "
