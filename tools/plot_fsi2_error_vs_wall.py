@@ -47,24 +47,22 @@ def main():
     parser.add_argument("-o", "--output",
                         default="doc/figures/fsi2_error_vs_wall.png")
     args = parser.parse_args()
-    results = []
     print("| run | steps | t | wall | A_uy amplitude | err | frequency | err "
           "| drag mean | err |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    entries = []
+    results = []
     for point in args.point:
         label, rest = point.rsplit("=", 1)
         steps, t_end, wall, amplitude, freq, drag = map(float, rest.split(":"))
-        entries.append((label, {"A_uy amplitude": amplitude,
+        results.append((label, {"A_uy amplitude": amplitude,
                                 "A_uy frequency": freq, "drag mean": drag,
                                 "wall": wall, "steps": int(steps),
                                 "t_end": t_end}))
     for run in args.runs:
         label, rest = run.split("=", 1)
         directory, t_from = rest.rsplit(":", 1)
-        entries.append((label, evaluate(directory, float(t_from))))
-    for label, r in entries:
-        results.append((label, r))
+        results.append((label, evaluate(directory, float(t_from))))
+    for label, r in results:
         err = {k: r[k] / PUBLISHED[k] - 1 for k in PUBLISHED}
         print(f"| {label} | {r['steps']} | {r['t_end']:g} | {r['wall']:.0f} s "
               + "".join(f"| {r[k]:.4g} | {100 * err[k]:+.1f} % "
