@@ -262,6 +262,18 @@ namespace ifem
                         "and at that Euler predictor (heun, second order in "
                         "the kinematics: far smaller area drift of a "
                         "rotating solid).");
+      prm.declare_entry("Excess convection",
+                        "true",
+                        Patterns::Bool(),
+                        "semi-implicit and implicit: add the convective "
+                        "part (v . grad) v of the solid's acceleration "
+                        "(explicit: v^n interpolated at x^n minus at "
+                        "x^{n-1}, over dt) to the excess inertia. The "
+                        "fluid's mass term carries (rho_s - rho_f) times "
+                        "the Eulerian du/dt at the fluid nodes; the solid's "
+                        "inertia is its material acceleration, which the "
+                        "explicit scheme's (v^n - v^{n-1}) / dt holds. "
+                        "false drops the term (ifem before session 8).");
       prm.declare_entry("Refinement levels near solids",
                         "0",
                         Patterns::Integer(0, 10),
@@ -368,8 +380,9 @@ namespace ifem
       prm.enter_subsection("FSI");
       const auto names       = split_names(prm.get("Solids"));
       const auto force_names = split_names(prm.get("Force solids"));
-      scheme      = coupling_scheme_from_name(prm.get("Coupling scheme"));
-      heun_update = prm.get("Position update") == "heun";
+      scheme            = coupling_scheme_from_name(prm.get("Coupling scheme"));
+      heun_update       = prm.get("Position update") == "heun";
+      excess_convection = prm.get_bool("Excess convection");
       {
         const auto g = Utilities::string_to_double(
           Utilities::split_string_list(prm.get("Gravity"), ','));
@@ -1301,6 +1314,23 @@ namespace ifem
               if (!semi || s->rho < ns->density())
                 for (unsigned int n = 0; n < acc.size(); ++n)
                   acc[n] = (s->v[n] - s->v_old[n]) / dt;
+              else if (excess_convection)
+                {
+                  // The spread excess mass multiplies the Eulerian du/dt
+                  // at fixed fluid nodes; the solid's material
+                  // acceleration adds (v . grad) v. Here as the change of
+                  // the interpolated v^n between x^{n-1} and x^n, so that
+                  // it cancels the momentum the moving mass would
+                  // otherwise create (tests/fsi/momentum.cc). Without it a
+                  // flapping flag's inertia misses a part that grows with
+                  // the amplitude squared (doc/fsi_scenes.md, FSI2).
+                  std::vector<Tensor<1, dim>> v_here;
+                  s->nodes->interpolate(ns->get_solution(), v_here);
+                  for (unsigned int n = 0; n < acc.size(); ++n)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      if (!s->fixed[n][d])
+                        acc[n][d] = (v_here[n][d] - s->v[n][d]) / dt;
+                }
               try
                 {
                   s->force = compute_fsi_force(*s, acc);

@@ -27,7 +27,12 @@
 // rho_f int v^{n+1} + (rho_s - rho_f) int v_s^{n+1} (the lumped and the
 // consistent integral of v_s agree) grows by the above plus the solid mass
 // moved from x^{n-1} to x^n, sum_a m_a (v^n(x_a^n) - v^n(x_a^{n-1})); the
-// test interpolates v^n at x^n itself with its own Transfer.
+// test interpolates v^n at x^n itself with its own Transfer. That moved
+// momentum is the convective part of the solid's material acceleration:
+// `FSI/Excess convection` (on by default) puts -sum_a m_a (v^n(x_a^n) -
+// v_s^n) into the spread force, and then P is conserved as in (a), (b).
+// With the term off the balance carries the moved momentum instead; both
+// are checked, and that the moved momentum is not negligible.
 // (e), (f) the same with `Coupling scheme = implicit` (the elastic force
 // inside the fluid's Newton, the excess mass as semi-implicit).
 #include <ifem/base/statistics.h>
@@ -166,6 +171,11 @@ end
       }
     ifem::coupling::Transfer<2> transfer; // the driver's default kernel
     Tensor<1, 2>                moved;    // sum_a m_a (v^n(x^n) - v_s^n)
+    double                      max_moved  = 0;
+    bool                        convection = semi;
+    for (const auto &o : overrides)
+      if (o.first == "FSI/Excess convection" && o.second == "false")
+        convection = false;
     for (unsigned int k = 0; k < 30; ++k)
       {
         const Tensor<1, 2> solid_n = problem->solid_excess_momentum(0);
@@ -180,6 +190,7 @@ end
             const auto &v_s = problem->solid_velocities(0);
             for (unsigned int a = 0; a < lumped.size(); ++a)
               moved += lumped[a] * (v_here[a] - v_s[a]);
+            max_moved = std::max(max_moved, moved.norm());
           }
         problem->do_time_step();
         const Tensor<1, 2> fluid = problem->fluid_momentum();
@@ -187,8 +198,9 @@ end
         // explicit: P uses v_s^n (the lagged inertia), semi-implicit v_s^{n+1}
         const Tensor<1, 2> solid_part
           = semi ? problem->solid_excess_momentum(0) : solid_n;
-        const Tensor<1, 2> expected
-          = drho * V0 * problem->time() * g - convected + moved;
+        const Tensor<1, 2> expected = drho * V0 * problem->time() * g
+                                      - convected
+                                      + (convection ? Tensor<1, 2>() : moved);
         max_conv  = std::max(max_conv, convected.norm());
         max_error = std::max(max_error, (fluid + solid_part - expected).norm());
         max_fluid = std::max(max_fluid, fluid.norm());
@@ -200,6 +212,15 @@ end
                 << ", max |fluid momentum| = " << max_fluid
                 << ", max |solid excess momentum| = " << max_solid
                 << ", max |convected momentum| = " << max_conv << std::endl;
+    if (semi)
+      {
+        if (root)
+          std::cout << label << ": max |moved momentum| = " << max_moved
+                    << std::endl;
+        // what the excess convection takes out: far above the tolerance
+        ifem_tests::check(label + ": the moved momentum is not negligible",
+                          max_moved > 1e3 * 1e-9 * max_fluid);
+      }
     // the test must be able to fail: the fluid does carry momentum
     ifem_tests::check(label + ": the fluid carries momentum", max_fluid > 1e-4);
     ifem_tests::check_close(label + ": force balance (no walls)",
@@ -255,6 +276,20 @@ main(int argc, char **argv)
                                  true);
   ifem_tests::check_close("semi-implicit gravity: relative momentum error",
                           settle_semi,
+                          0,
+                          1e-9);
+  const double settle_semi_off
+    = run({{"FSI/Gravity", "0, -1"},
+           {"disc/Solid/Initial displacement", "0; 0"},
+           {"FSI/Coupling scheme", "semi-implicit"},
+           {"FSI/Excess convection", "false"}},
+          g,
+          "semi-implicit gravity, no excess convection",
+          true);
+  ifem_tests::check_close("semi-implicit gravity, no excess convection: "
+                          "relative error of the balance with the moved "
+                          "momentum",
+                          settle_semi_off,
                           0,
                           1e-9);
   // implicit: the elastic force at the end of the step inside the fluid's

@@ -291,7 +291,9 @@ namespace ifem
       OutputParameters              output;
       CouplingScheme                scheme;
       /** `FSI/Position update = heun` (explicit scheme). */
-      bool           heun_update = false;
+      bool heun_update = false;
+      /** Semi-implicit / implicit: (v . grad) v in the excess inertia. */
+      bool           excess_convection = true;
       Tensor<1, dim> gravity;
       double         max_velocity;
       double         subiteration_tolerance;
