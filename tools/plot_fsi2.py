@@ -9,6 +9,9 @@ benchmark test fsi_turek_hron_fsi2 does), and with --png draws A_uy(t) and
 A_ux(t) against the published mean +- amplitude (reference-values.md).
 With --windows DT it also prints A_uy's amplitude over consecutive windows
 of length DT from t = 0, which shows whether the flapping still grows.
+With --cycles it prints every A_uy cycle from t = 0 (between upward zero
+crossings): its start, 1/period and amplitude, which compares runs cycle
+by cycle while they still grow.
 """
 import csv, sys
 
@@ -20,6 +23,7 @@ args = sys.argv[2:]
 t_from = float(args[args.index("--from") + 1]) if "--from" in args else None
 png = args[args.index("--png") + 1] if "--png" in args else None
 windows = float(args[args.index("--windows") + 1]) if "--windows" in args else None
+cycles = "--cycles" in args
 rows = list(csv.DictReader(open(run + "/statistics.csv")))
 t = [float(r["time"]) for r in rows]
 if t_from is None:
@@ -56,6 +60,16 @@ if windows:
         if v:
             print(f"| {t0:g}-{min(t0 + windows, t[-1]):g} | {500 * (max(v) - min(v)):.2f} |")
         t0 += windows
+
+if cycles:
+    print("| cycle from t | 1/period [Hz] | A_uy amplitude [mm] |")
+    print("|---|---|---|")
+    ys = [(ti, float(r["A_uy"])) for ti, r in zip(t, rows)]
+    up = [t0 + (t1 - t0) * (-y0) / (y1 - y0)
+          for (t0, y0), (t1, y1) in zip(ys, ys[1:]) if y0 < 0 <= y1]
+    for c0, c1 in zip(up, up[1:]):
+        v = [y for ti, y in ys if c0 <= ti < c1]
+        print(f"| {c0:.3f} | {1 / (c1 - c0):.3f} | {500 * (max(v) - min(v)):.2f} |")
 
 if png:
     import matplotlib
