@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Turek-Hron FSI2: the tip displacement history and its periodic values.
 
-Usage: tools/plot_fsi2.py RUN_DIR [--from T] [--windows DT] [--png FILE]
+Usage: tools/plot_fsi2.py RUN_DIR [--from T] [--to T] [--windows DT]
+                          [--cycles] [--png FILE]
 Reads RUN_DIR/statistics.csv, prints for A_ux, A_uy, drag and lift the mean,
 the amplitude (max - min) / 2 and the frequency (upward crossings of the
 mean, interpolated in time) over t >= T (default: the last fifth, as the
@@ -9,6 +10,8 @@ benchmark test fsi_turek_hron_fsi2 does), and with --png draws A_uy(t) and
 A_ux(t) against the published mean +- amplitude (reference-values.md).
 With --windows DT it also prints A_uy's amplitude over consecutive windows
 of length DT from t = 0, which shows whether the flapping still grows.
+--to T drops the rows after T (a run stopped at T, or one with End time
+T: the last fifth is then taken of the rows up to T).
 With --cycles it prints every A_uy cycle from t = 0 (between upward zero
 crossings): its start, 1/period and amplitude, which compares runs cycle
 by cycle while they still grow.
@@ -25,6 +28,9 @@ png = args[args.index("--png") + 1] if "--png" in args else None
 windows = float(args[args.index("--windows") + 1]) if "--windows" in args else None
 cycles = "--cycles" in args
 rows = list(csv.DictReader(open(run + "/statistics.csv")))
+if "--to" in args:
+    t_to = float(args[args.index("--to") + 1])
+    rows = [r for r in rows if float(r["time"]) <= t_to + 1e-9]
 t = [float(r["time"]) for r in rows]
 if t_from is None:
     t_from = t[len(t) - 1 - (len(t) - 1) // 5]

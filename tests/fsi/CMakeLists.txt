@@ -152,7 +152,8 @@ ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
   LABELS benchmark TIMEOUT 7200)
 # Turek-Hron FSI2 (prm/turek_hron_fsi2.prm, rho_s = 10 rho_f, periodic):
 # issue 5's targets, A_uy amplitude within 10 % and frequency within 5 % of
-# 80.6e-3 and 2.0 Hz, over the last fifth of the run (t in [7.2, 9]; ~2 h).
+# 80.6e-3 and 2.0 Hz, over the last fifth of the run (t in [6.4, 8]; ~1.8 h;
+# session 8: +4.0 % and -3.3 %).
 ifem_add_test(NAME fsi_turek_hron_fsi2 SOURCE run_checks.cc
   COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi2.prm
     --set "Output/Write fields=false" --set "Output/Output directory=fsi2"
