@@ -172,6 +172,17 @@ namespace ifem
                    const std::vector<Point<dim>>       &points,
                    const std::vector<std::string>      &what);
 
+      /**
+       * 2 / (rho U^2 A) with U = `Reference velocity` and A = `Reference
+       * area` (or length): a force times it is its coefficient cD, cL.
+       */
+      double
+      force_coefficient_scale(const double rho) const
+      {
+        return 2. / (rho * reference_velocity * reference_velocity
+                     * reference_area);
+      }
+
       /** `Force boundary ids`; empty if the force monitor is off. */
       const std::vector<types::boundary_id> &
       get_force_boundary_ids() const

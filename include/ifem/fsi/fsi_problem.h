@@ -11,6 +11,7 @@
 #include <ifem/base/parameters.h>
 #include <ifem/base/time_stepping.h>
 #include <ifem/fluid/parameters.h>
+#include <ifem/fsi/parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/index_set.h>
@@ -62,46 +63,6 @@ namespace ifem
     template <int dim>
     class ImplicitElasticity;
 
-    /** How fluid and solid are coupled within one time step. */
-    enum class CouplingScheme
-    {
-      /**
-       * The paper's semi-explicit step (Section 2.2): the FSI force of
-       * Eq. 13a from the state at t^n (inertia from the last two solid
-       * velocities), one implicit fluid solve, interpolation, position
-       * update.
-       */
-      explicit_step,
-      /**
-       * The same step repeated inside the time step with the force
-       * evaluated at the new configuration and the new acceleration, the
-       * solid velocity relaxed by Aitken's rule, until the interpolated
-       * velocity changes by less than `Sub-iteration tolerance`.
-       */
-      subiterated,
-      /**
-       * The explicit step with the solid's excess inertia implicit: the
-       * lumped nodal mass (rho_s - rho_f) M_a of every solid is spread to
-       * the fluid velocity DoFs and enters the fluid's BDF mass term
-       * (NavierStokes::set_extra_mass), and the inertial part of Eq. 13a
-       * is left out of the spread force (issue 5, "semi-implicit
-       * inertia"). One fluid solve per step.
-       */
-      semi_implicit,
-      /**
-       * The semi-implicit step with the solid's elastic force at the end
-       * of the step inside the fluid's Newton solve (issue 5): the force
-       * S^T (-f_int(d^{n+1}(u))) with the BDF position rule
-       * d^{n+1} = d_base + c I u of the fluid's time scheme, kernels at
-       * x^n, and its Jacobian (ImplicitElasticity, a
-       * fluid::CouplingTerm). The other parts of Eq. 13a (fluid stress,
-       * gravity, physics terms) stay explicit; the excess mass is spread
-       * as for semi_implicit. The position update after the solve is the
-       * same rule.
-       */
-      implicit
-    };
-
     /**
      * Runs one IFEM scene.
      *
@@ -114,11 +75,11 @@ namespace ifem
      *   nodes, `Monitor points`) as for `Problem type = solid`. The solid's
      *   `Time integration`, `Gravity` and `Output` entries are not used;
      *   its field files go to `Output directory/NAME/`.
-     * - `Coupling scheme` (explicit | subiterated | semi-implicit),
-     *   `Gravity` (acts on
-     *   rho_s - rho_f, i.e. buoyancy; the fluid pressure is the one without
-     *   the hydrostatic part), `Maximum velocity` (blow-up guard), and the
-     *   sub-iteration controls.
+     * - `Coupling scheme` (explicit | subiterated | semi-implicit |
+     *   implicit), `Gravity` (acts on rho_s - rho_f, i.e. buoyancy; the
+     *   fluid pressure is the one without the hydrostatic part), `Maximum
+     *   velocity` (blow-up guard), and the sub-iteration controls
+     *   (FSIParameters).
      *
      * statistics.csv: time, step, newton_iterations, linear_iterations,
      * coupling_iterations, wall_time, the fluid monitors, momentum_x/y(/z)
@@ -213,58 +174,116 @@ namespace ifem
     private:
       struct SolidData;
 
-      /** Positions of solid @p s's quadrature points, cell by cell. */
-      std::vector<Point<dim>>
-      quadrature_positions(const SolidData &s) const;
-      /** Eq. 13a at the solid's current configuration. */
-      std::vector<Tensor<1, dim>>
-      compute_fsi_force(SolidData &s, const std::vector<Tensor<1, dim>> &acc);
-      /** Spreads all solids' forces at their current positions. */
-      void
-      spread_forces(TrilinosWrappers::MPI::Vector &total);
+      /** What one coupling scheme's step gives. */
+      struct StepResult
+      {
+        /** v^{n+1} of every solid's nodes (node order of each solid). */
+        std::vector<std::vector<Tensor<1, dim>>> velocities;
+        unsigned int newton_iterations   = 0;
+        unsigned int linear_iterations   = 0;
+        unsigned int coupling_iterations = 1;
+      };
+
       /**
-       * Spreads all solids' lumped excess masses (rho_s - rho_f) M_a at
-       * their current positions (semi-implicit scheme).
+       * @name The coupling schemes (solver_schemes.cc)
+       * Each takes the state at t^n to the solid velocities v^{n+1} and
+       * leaves the fluid at t^{n+1}; do_time_step() then moves the solids.
+       * A failure throws SolverFailure; do_time_step() restores the solids
+       * and reports it.
+       */
+      /** @{ */
+      StepResult
+      explicit_step();
+      StepResult
+      semi_implicit_step();
+      StepResult
+      implicit_step();
+      StepResult
+      subiterated_step();
+      /** @} */
+
+      /**
+       * @name The parts of a step (Section 2.2 of the paper)
+       */
+      /** @{ */
+      /** (v^n - v^{n-1}) / dt: the explicit scheme's lagged acceleration. */
+      std::vector<Tensor<1, dim>>
+      lagged_acceleration(const SolidData &s) const;
+      /**
+       * The acceleration in the spread force when the excess mass is in
+       * the fluid's mass term: none, or its convective part (`FSI/Excess
+       * convection`); a solid lighter than the fluid keeps the lagged one.
+       */
+      std::vector<Tensor<1, dim>>
+      excess_acceleration(const SolidData &s) const;
+      /**
+       * Eq. 13a at the solid's current configuration with the nodal
+       * accelerations @p acc: the force on the free components into
+       * s.force, the held components' share into s.support_force.
        */
       void
-      spread_masses(TrilinosWrappers::MPI::Vector &total);
-      /** Interpolates the fluid velocity to every solid's nodes. */
+      compute_fsi_force(SolidData &s, const std::vector<Tensor<1, dim>> &acc);
+      /** Eq. 13b: spreads all solids' forces (into their s.spread). */
+      TrilinosWrappers::MPI::Vector
+      spread_forces();
+      /**
+       * Spreads all solids' lumped excess masses (rho_s - rho_f) M_a and
+       * hands them to the fluid's mass term.
+       */
       void
-      interpolate_velocities(std::vector<std::vector<Tensor<1, dim>>> &v);
+      apply_masses();
+      /** The inertia -sum_J m_J (du/dt)_J the excess mass put on the fluid. */
+      void
+      record_excess_inertia();
+      /** Eq. 13e at the solids' current positions, checked. */
+      std::vector<std::vector<Tensor<1, dim>>>
+      interpolate_velocities();
+      /**
+       * Heun's rule on the new fluid field: the average of @p v at x^n and
+       * at the Euler predictor x^n + dt v.
+       */
+      void
+      average_with_predictor(std::vector<std::vector<Tensor<1, dim>>> &v);
+      /** The power of the forces put on the fluid, both ways. */
+      void
+      compute_power(const std::vector<std::vector<Tensor<1, dim>>> &v);
+      /**
+       * The solids at the end of the step with velocities @p v: the
+       * scheme's position rule, checked (an inverted element, a solid
+       * outside the fluid domain: SolverFailure), the transfers relocated.
+       */
+      void
+      move_solids(const std::vector<std::vector<Tensor<1, dim>>> &v);
+      /** Back to the configuration at t^n (after a failure). */
+      void
+      restore_solids();
       /** Sets the transfers of every solid to its current positions. */
       void
       locate_solids();
-      /** Solid displacement = u0 + dt v (node order), fixed nodes kept. */
-      void
-      set_positions(SolidData                         &s,
-                    const Vector<double>              &u_start,
-                    const std::vector<Tensor<1, dim>> &v,
-                    const double                       dt);
-      /** Re-solves the current fluid time step with the current force. */
-      void
-      resolve_fluid(const TrilinosWrappers::MPI::Vector &force,
-                    unsigned int                        &newton,
-                    unsigned int                        &linear);
-      /** Checks a velocity set; throws SolverFailure. */
+      /** @} */
+
+      /** Throws SolverFailure if a node of @p s is too fast or not finite. */
       void
       check_velocities(const SolidData                   &s,
                        const std::vector<Tensor<1, dim>> &v) const;
-      /** min J over the solid's quadrature points. */
-      double
-      min_jacobian(const SolidData &s) const;
+      /** Writes a statistics row and the progress line (statistics.cc). */
       void
-      record_statistics(const unsigned int newton,
-                        const unsigned int linear,
-                        const unsigned int coupling,
-                        const double       wall);
+      record_statistics(const StepResult &result, const double wall);
+      /** record_statistics()' columns of one solid; the fluid's force on it. */
+      Tensor<1, dim>
+      record_solid_statistics(SolidData &s);
       /**
-       * Writes Output directory/checkpoint.*: the fluid's (NavierStokes::
-       * save) and checkpoint.fsi (rank 0, text with 17 digits: the step,
-       * the statistics row count, the output counters, every solid's
-       * displacement, v_s^n, v_s^{n-1} and int v_s dOmega_0).
+       * Writes Output directory/checkpoint.* (checkpoint.cc): the fluid's
+       * (NavierStokes::save) and checkpoint.fsi (rank 0, text with 17
+       * digits: the step, the statistics row count, the output counters,
+       * every solid's d^n, d^{n-1}, v_s^n, v_s^{n-1} and int v_s dOmega_0,
+       * in an order that does not depend on the number of ranks).
        */
       void
       save_checkpoint();
+      /** Reads checkpoint.fsi (after the fluid's load()); InputError. */
+      void
+      load_solids(const std::string &filename);
       /**
        * One pass of `FSI/Refinement levels near solids`: flags the fluid
        * cells near a solid node below the target level for refinement and
@@ -275,9 +294,18 @@ namespace ifem
        */
       void
       refine_near_solids(const bool transfer_state);
-      /** Reads checkpoint.fsi (after the fluid's load()); InputError. */
+      /** The driver's vectors in the fluid's DoF layout (after a change). */
       void
-      load_solids(const std::string &filename);
+      setup_fluid_vectors();
+      /**
+       * The solids' initial state: displacement and velocity from their
+       * .prm, the lumped excess mass; InputError for an inverted element.
+       */
+      void
+      setup_solids();
+      /** `FSI/Wall repulsion stiffness`: a physics::WallRepulsion per solid. */
+      void
+      add_wall_repulsion();
       /** Writes the last good state and throws SolverFailure. */
       [[noreturn]] void
       fail(const std::string &what);
@@ -289,36 +317,16 @@ namespace ifem
       mutable TimerOutput           timer;
       fluid::NavierStokesParameters fluid_params;
       OutputParameters              output;
-      CouplingScheme                scheme;
-      /** `FSI/Position update = heun` (explicit scheme). */
-      bool heun_update = false;
-      /** Semi-implicit / implicit: (v . grad) v in the excess inertia. */
-      bool           excess_convection = true;
-      Tensor<1, dim> gravity;
-      double         max_velocity;
-      double         subiteration_tolerance;
-      double         subiteration_abs_tolerance;
-      unsigned int   max_subiterations;
-      double         initial_relaxation;
-      /** `FSI/Refinement ...`: levels, interval, band; the initial level. */
-      unsigned int refinement_levels   = 0;
-      unsigned int refinement_interval = 1;
-      double       refinement_band     = 2;
-      unsigned int base_level          = 0;
-      /** `FSI/Wall repulsion stiffness` and `distance` (0: off / auto). */
-      double wall_stiffness = 0, wall_distance = 0;
-      /** `Output/Checkpoint interval` (0: none) and `Output/Restart`. */
-      unsigned int checkpoint_interval = 0;
-      bool         restart             = false;
+      FSIParameters                 params;
+      Tensor<1, dim>                gravity;
+      /** The initial finest level of the fluid mesh. */
+      unsigned int base_level = 0;
       /** `FSI/Force solids`: indices of the solids in drag and lift. */
       std::vector<unsigned int> force_solids;
       /** 2 / (rho U^2 A) of the monitors' coefficients. */
       double coefficient_scale = 0;
       /** The implicit scheme's coupling term (set anew every step). */
-      std::shared_ptr<ImplicitElasticity<dim>> elastic_term;
-      /** Whether the solids' excess mass goes to the fluid's mass term. */
-      bool
-                                                spreads_mass() const;
+      std::shared_ptr<ImplicitElasticity<dim>>  elastic_term;
       std::unique_ptr<fluid::NavierStokes<dim>> ns;
       std::unique_ptr<fluid::Monitors<dim>>     monitors;
       std::vector<std::unique_ptr<SolidData>>   solids;
@@ -326,10 +334,8 @@ namespace ifem
       std::unique_ptr<PVDRecord>                fluid_record;
       /** Per velocity component, the locally owned fluid DoFs. */
       std::vector<IndexSet> component_dofs;
-      /** The time derivative for the monitors (sub-iterated steps). */
+      /** The fluid's du/dt of the step, for the monitors. */
       TrilinosWrappers::MPI::Vector time_derivative;
-      /** The fluid solution of the first solve of a sub-iterated step. */
-      TrilinosWrappers::MPI::Vector first_solution;
       unsigned int                  n_output_files   = 0;
       unsigned int                  last_output_step = 0;
       bool                          is_set_up        = false;
@@ -338,10 +344,6 @@ namespace ifem
       double       time_n           = 0;
       double       wall_start       = 0;
     };
-
-    /** The scheme called @p name; InputError naming `FSI/Coupling scheme`. */
-    CouplingScheme
-    coupling_scheme_from_name(const std::string &name);
   } // namespace fsi
 } // namespace ifem
 
