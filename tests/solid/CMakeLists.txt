@@ -31,6 +31,13 @@ ifem_add_test(NAME solid_cook_plane_strain SOURCE run_prm.cc COMPONENTS solid
 ifem_add_test(NAME solid_verification SOURCE verification.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force SOURCE fsi_force.cc COMPONENTS solid)
 ifem_add_test(NAME solid_fsi_force MPI 2 SOURCE fsi_force.cc COMPONENTS solid)
+# The surface loads' nodal forces: exact sums of a traction and of a
+# follower pressure, and equilibrium with the elastic force at a static
+# solution (also on 2 ranks: every rank computes all of them).
+ifem_add_test(NAME solid_surface_loads SOURCE surface_loads.cc COMPONENTS solid)
+ifem_add_test(NAME solid_surface_loads MPI 2 SOURCE surface_loads.cc COMPONENTS solid)
+# SolidParameters, and the geometry and kinematics the FSI driver uses.
+ifem_add_test(NAME solid_fsi_geometry SOURCE fsi_geometry.cc COMPONENTS solid)
 # Newmark (average acceleration), 10 periods of a released cantilever: the
 # energy within 1e-3 and the period within 1 % of Euler-Bernoulli's
 # T1 = 3.2757 s (Newmark's period error at T/40 is about 0.2 %).

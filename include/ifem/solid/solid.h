@@ -3,7 +3,8 @@
  * The total-Lagrangian hyperelastic solid on its own Triangulation
  * (design.md section 3, "Solid"): quasi-static load stepping with Newton,
  * Newmark dynamics with a consistent mass, and the functions the FSI driver
- * uses (nodal positions and velocities, the nodal FSI force of Eq. 13a).
+ * uses (nodal positions and velocities, the nodal FSI force of Eq. 13a, the
+ * solid's geometry and kinematics).
  */
 #ifndef ifem_solid_solid_h
 #define ifem_solid_solid_h
@@ -12,6 +13,7 @@
 #include <ifem/base/parameters.h>
 #include <ifem/base/time_stepping.h>
 #include <ifem/solid/materials.h>
+#include <ifem/solid/solid_parameters.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
@@ -24,12 +26,14 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/component_mask.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -56,6 +60,31 @@ namespace ifem
     };
 
     /**
+     * Integrals over the solid at its current state, from one loop over the
+     * quadrature points of all cells (Solid::integrals()).
+     */
+    template <int dim>
+    struct SolidIntegrals
+    {
+      /** The current volume int J dOmega_0 (area in 2d). */
+      double volume = 0;
+      /**
+       * The reference volume int dOmega_0 as the sum of the quadrature
+       * weights (Solid::reference_volume() is GridTools::volume()).
+       */
+      double reference_volume = 0;
+      /**
+       * int x dOmega_0 / int dOmega_0: the centre of mass of a solid of
+       * uniform density (the reference measure is the mass measure).
+       */
+      Tensor<1, dim> centroid;
+      /** int v dOmega_0 / int dOmega_0: the mean (mass-averaged) velocity. */
+      Tensor<1, dim> mean_velocity;
+      /** 1/2 rho_s int v.v dOmega_0. */
+      double kinetic_energy = 0;
+    };
+
+    /**
      * A finite-strain hyperelastic solid in the total-Lagrangian
      * formulation, displacement FE_Q(degree)^dim on a
      * parallel::shared::Triangulation (every rank holds the whole mesh and
@@ -65,8 +94,9 @@ namespace ifem
      * As a Problem (`Problem type = solid`) it runs a scene: `Solid/Time
      * integration/Scheme = static` steps the loads from 1/n to 1 with Newton
      * and step halving; `newmark` integrates in time with the average
-     * acceleration rule. The FSI driver constructs it from its own
-     * ParameterHandler and calls the FSI functions instead.
+     * acceleration rule. The FSI driver constructs it from the
+     * SolidParameters of the solid's subsection and calls the FSI functions
+     * instead.
      */
     template <int dim>
     class Solid : public Problem
@@ -77,8 +107,16 @@ namespace ifem
       declare_parameters(ParameterHandler &prm);
 
       /**
-       * Reads and checks all parameters, creates the mesh and the DoFs.
-       * Throws InputError naming the entry at fault.
+       * Creates the mesh and the DoFs of @p parameters (parsed by
+       * SolidParameters::parse_parameters()). Throws InputError naming the
+       * entry at fault (e.g. a monitor point outside the mesh).
+       */
+      explicit Solid(const SolidParameters<dim> &parameters,
+                     const MPI_Comm              comm = MPI_COMM_WORLD);
+
+      /**
+       * Reads and checks all parameters (SolidParameters), then as the
+       * constructor above. run() writes @p prm to parameters.prm.
        */
       explicit Solid(ParameterHandler &prm,
                      const MPI_Comm    comm = MPI_COMM_WORLD);
@@ -112,7 +150,15 @@ namespace ifem
       void
       do_time_step(const double dt);
 
-      /** @name The interface of the FSI driver (issue 5). */
+      /** The parameters the solid was built from. */
+      const SolidParameters<dim> &
+      get_parameters() const;
+
+      /** `Solid/Monitor points`: name and reference point, in input order. */
+      const std::vector<typename SolidParameters<dim>::MonitorPoint> &
+      monitor_points() const;
+
+      /** @name The interface of the FSI driver */
       /** @{ */
 
       /** Number of solid nodes (support points of the FE). */
@@ -221,6 +267,90 @@ namespace ifem
         const Vector<double>                                 &displacement,
         Vector<double>                                       &force,
         FullMatrix<double>                                   *tangent) const;
+
+      /**
+       * The elastic part of f_int of all cells, per node: f_a = int P_s :
+       * Grad N_a dOmega_0 at the displacement @p displacement (a complete
+       * DoF vector), assembled from elastic_cell_terms() over every cell
+       * on every rank (no communication). Returns min J (a point with
+       * J <= 0 is skipped, as there).
+       */
+      double
+      elastic_nodal_force(const Vector<double>        &displacement,
+                          std::vector<Tensor<1, dim>> &force) const;
+
+      /**
+       * The current positions x = X + u of the quadrature points of every
+       * cell, entry active_cell_index * quadrature().size() + q (the
+       * indices of VelocityGradient).
+       */
+      std::vector<Point<dim>>
+      quadrature_positions() const;
+
+      /** min over all quadrature points of J = det(I + Grad u). */
+      double
+      min_jacobian() const;
+
+      /** min J = det(I + Grad d) of the displacement @p displacement. */
+      double
+      min_jacobian(const Vector<double> &displacement) const;
+
+      /**
+       * Which components of each node (node order) the solid's
+       * `Dirichlet boundaries` hold: those of the nodes on a face with
+       * the item's boundary id, for the components of its mask.
+       */
+      const std::vector<std::array<bool, dim>> &
+      clamped_components() const;
+
+      /** Whether any component of any node is held (clamped_components()). */
+      bool
+      has_clamped_components() const;
+
+      /**
+       * The row sums of the consistent mass without density, int N_a
+       * dOmega_0, per node (node order).
+       */
+      std::vector<double>
+      lumped_mass() const;
+
+      /**
+       * Nodal values (node order) as a DoF vector of the displacement FE:
+       * entry node_dof_indices()[n][d] is @p values[n][d].
+       */
+      Vector<double>
+      nodal_to_dof_vector(const std::vector<Tensor<1, dim>> &values) const;
+
+      /**
+       * int v dOmega_0 of the nodal velocities @p velocities (node order)
+       * interpolated by the FE, over all cells (no communication).
+       */
+      Tensor<1, dim>
+      velocity_integral(const std::vector<Tensor<1, dim>> &velocities) const;
+
+      /**
+       * Volume, reference volume, centroid, mean velocity and kinetic
+       * energy (with the solid's density) at the current displacement and
+       * the nodal velocities @p velocities (node order), in one loop over
+       * all cells (no communication).
+       */
+      SolidIntegrals<dim>
+      integrals(const std::vector<Tensor<1, dim>> &velocities) const;
+
+      /** Whether `Traction boundaries` or `Pressure boundaries` are set. */
+      bool
+      has_surface_loads() const;
+
+      /**
+       * The nodal forces (node order) of `Traction boundaries` (dead load:
+       * int t N_a dA_0) and `Pressure boundaries` (follower pressure on the
+       * current surface: -int p N_a J F^-T N dA_0) at the current
+       * displacement, with the functions at @p time: the surface part of
+       * f_ext in the solid's own residual at load factor 1. Over all
+       * boundary faces on every rank (no communication).
+       */
+      std::vector<Tensor<1, dim>>
+      surface_load_nodal_forces(const double time) const;
       /** @} */
 
       /** The displacement at the reference point @p p (any rank). */
@@ -280,14 +410,71 @@ namespace ifem
         ComponentMask                  mask;
       };
 
-      void
-      parse_boundary_list(const std::string             &text,
-                          const std::string             &entry,
-                          const unsigned int             n_components,
-                          std::vector<BoundaryFunction> &list);
+      /** The functions of a parsed boundary list. */
+      static std::vector<BoundaryFunction>
+      make_boundary_functions(
+        const std::vector<typename SolidParameters<dim>::BoundaryItem> &items,
+        const unsigned int n_components,
+        const std::string &entry);
 
       void
       setup_system();
+
+      /** The nodes (support points) and the DoFs of each. */
+      void
+      setup_nodes();
+
+      /** clamped_components() from the Dirichlet boundaries. */
+      void
+      find_clamped_components();
+
+      /** InputError if a monitor point is outside the mesh. */
+      void
+      check_monitor_points() const;
+
+      /**
+       * F = I + Grad d and J = det F at the quadrature points of the cell
+       * @p fe_values was last reinitialized on (it needs update_gradients).
+       */
+      static void
+      deformation(const FEValues<dim>         &fe_values,
+                  const Vector<double>        &d,
+                  std::vector<Tensor<2, dim>> &F,
+                  std::vector<double>         &J);
+
+      /**
+       * The volume terms of assemble() on one cell: -R into @p cell_rhs,
+       * the lower half of the tangent into @p cell_matrix if @p matrix.
+       * Records the first point with J <= 0 in @p inverted.
+       */
+      void
+      assemble_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                    FEValues<dim>        &fe_values,
+                    const bool            matrix,
+                    const double          load,
+                    const double          time,
+                    const double          mass_coefficient,
+                    const Vector<double> *acceleration,
+                    const bool            stiffness,
+                    FullMatrix<double>   &cell_matrix,
+                    Vector<double>       &cell_rhs,
+                    std::string          &inverted) const;
+
+      /**
+       * The traction and pressure terms of assemble() on the boundary
+       * faces of one cell, into @p cell_rhs (f_ext) and, if @p matrix, the
+       * follower pressure's tangent into @p cell_matrix.
+       */
+      void
+      assemble_boundary(
+        const typename DoFHandler<dim>::active_cell_iterator &cell,
+        FEFaceValues<dim>                                    &fe_face,
+        const bool                                            matrix,
+        const bool                                            stiffness,
+        const double                                          load,
+        const double                                          time,
+        FullMatrix<double>                                   &cell_matrix,
+        Vector<double>                                       &cell_rhs) const;
 
       /**
        * Residual R = f_int + inertia - f_ext (into system_rhs as -R) and,
@@ -328,29 +515,17 @@ namespace ifem
 
       MPI_Comm           comm;
       ConditionalOStream pcout;
-      ParameterHandler  &prm;
+      /** The handler of the constructor from a ParameterHandler, or null. */
+      const ParameterHandler *prm = nullptr;
 
-      // parameters
-      MeshParameters                 mesh_parameters;
-      OutputParameters               output_parameters;
-      MaterialParameters             material_parameters;
-      unsigned int                   degree;
-      double                         rho;
+      SolidParameters<dim>           parameters;
       std::unique_ptr<Function<dim>> gravity;
       std::vector<BoundaryFunction>  dirichlet, traction, pressure;
       std::unique_ptr<Function<dim>> initial_displacement, initial_velocity;
-      std::unique_ptr<Function<dim>> mesh_transformation;
-      std::string                    scheme;
-      double                         dt, end_time;
-      unsigned int                   n_load_steps, max_halvings;
-      double                         newmark_beta, newmark_gamma;
-      double                         alpha_m = 0., alpha_f = 0.;
-      unsigned int                   max_newton;
-      double                         newton_rel_tol, newton_abs_tol;
-      std::string                    linear_solver, direct_solver_type;
-      double                         linear_tol;
-      std::vector<std::pair<std::string, Point<dim>>> monitors;
-      std::string                                     source_directory;
+      /** Newmark's Beta and Gamma (generalized-alpha: its second-order
+          ones) and the generalized-alpha weights. */
+      double newmark_beta, newmark_gamma;
+      double alpha_m = 0., alpha_f = 0.;
 
       // discretization
       parallel::shared::Triangulation<dim> triangulation;
@@ -373,6 +548,8 @@ namespace ifem
       // nodes
       std::vector<Point<dim>>                               node_points;
       std::vector<std::array<types::global_dof_index, dim>> node_dofs;
+      std::vector<std::array<bool, dim>>                    clamped;
+      bool                                                  any_clamped = false;
 
       TimerOutput                 timer;
       std::unique_ptr<Statistics> statistics;
