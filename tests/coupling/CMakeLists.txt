@@ -4,6 +4,8 @@ ifem_add_test(NAME coupling_interpolation SOURCE interpolation.cc COMPONENTS cou
 ifem_add_test(NAME coupling_conservation SOURCE conservation.cc COMPONENTS coupling)
 ifem_add_test(NAME coupling_errors SOURCE errors.cc COMPONENTS coupling)
 ifem_add_test(NAME coupling_kernels SOURCE kernels.cc COMPONENTS coupling)
+# A kernel registered from outside the component.
+ifem_add_test(NAME coupling_registry SOURCE registry.cc COMPONENTS coupling)
 # 1, 2 and 3 ranks: each compares itself with a serial computation, and
 # prints the values that numdiff compares with the stored serial output.
 foreach(_np 1 2 3)

@@ -1,10 +1,12 @@
 // Shared by the coupling tests: the fluid setups the transfer must work on
 // (a p4est mesh, uniform / graded / adaptively refined, the fluid's
 // FESystem(Q1^dim, Q1) or a plain FESystem(Q1^dim), hanging-node and
-// Dirichlet constraints), random points, and fluid fields.
+// Dirichlet constraints), random points, point loads and fluid fields, the
+// reproduction error of a transfer, and the message of an InputError.
 #ifndef ifem_tests_coupling_common_h
 #define ifem_tests_coupling_common_h
 
+#include <ifem/base/exceptions.h>
 #include <ifem/coupling/transfer.h>
 
 #include <deal.II/base/function.h>
@@ -14,6 +16,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/component_mask.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/grid_generator.h>
@@ -21,6 +24,8 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -169,6 +174,27 @@ namespace coupling_tests
       return TrilinosWrappers::MPI::Vector(owned, comm);
     }
 
+    /** After a change of the mesh: new DoFs, no constraints (closed). */
+    void
+    reset_dofs()
+    {
+      dof_handler.distribute_dofs(fe);
+      owned    = dof_handler.locally_owned_dofs();
+      relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
+      constraints.clear();
+      constraints.reinit(relevant);
+      constraints.close();
+    }
+
+    /** The DoFs of velocity component @p c. */
+    IndexSet
+    velocity_dofs(const unsigned int c) const
+    {
+      std::vector<bool> mask(fe.n_components(), false);
+      mask[c] = true;
+      return DoFTools::extract_dofs(dof_handler, ComponentMask(mask));
+    }
+
     MPI_Comm                                  comm;
     parallel::distributed::Triangulation<dim> tria;
     FESystem<dim>                             fe;
@@ -216,6 +242,68 @@ namespace coupling_tests
           p.push_back(x);
         }
     return p;
+  }
+
+  /**
+   * Random point forces (components in [-1, 1)) and masses (in [0, 2)),
+   * drawn from @p gen in the order force, mass of point 0, of point 1, ...
+   */
+  template <int dim>
+  void
+  random_loads(std::mt19937                &gen,
+               const unsigned int           n,
+               std::vector<Tensor<1, dim>> &forces,
+               std::vector<double>         &masses)
+  {
+    std::uniform_real_distribution<double> u(-1., 1.);
+    forces.resize(n);
+    masses.resize(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          forces[i][d] = u(gen);
+        masses[i] = 1. + u(gen);
+      }
+  }
+
+  /**
+   * max |sum phi - 1| and max |sum phi (x_J - x)| over the points of
+   * @p transfer (the weights of this rank).
+   */
+  template <int dim>
+  std::pair<double, double>
+  reproduction_error(const ifem::coupling::Transfer<dim> &transfer)
+  {
+    double e0 = 0, e1 = 0;
+    for (unsigned int i = 0; i < transfer.n_points(); ++i)
+      {
+        double         sum = 0;
+        Tensor<1, dim> first;
+        for (const auto &w : transfer.local_weights(i))
+          {
+            sum += w.second;
+            first += w.second * (w.first - transfer.get_points()[i]);
+          }
+        e0 = std::max(e0, std::abs(sum - 1.));
+        e1 = std::max(e1, first.norm());
+      }
+    return {e0, e1};
+  }
+
+  /** The message of the InputError that @p f throws; empty if none. */
+  template <typename F>
+  std::string
+  error_of(const F &f)
+  {
+    try
+      {
+        f();
+      }
+    catch (const ifem::InputError &e)
+      {
+        return e.what();
+      }
+    return "";
   }
 } // namespace coupling_tests
 

@@ -41,14 +41,9 @@ namespace
     const auto   points = random_points<dim>(150, true, 3);
     std::mt19937 gen(5);
     std::uniform_real_distribution<double> u(-1., 1.);
-    std::vector<Tensor<1, dim>>            forces(points.size());
-    std::vector<double>                    masses(points.size());
-    for (unsigned int i = 0; i < points.size(); ++i)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          forces[i][d] = u(gen);
-        masses[i] = 1. + u(gen);
-      }
+    std::vector<Tensor<1, dim>>            forces;
+    std::vector<double>                    masses;
+    random_loads(gen, points.size(), forces, masses);
     Tensor<1, dim> total_force;
     Tensor<1, 3>   total_torque;
     double         total_mass = 0, scale = 0;
@@ -89,12 +84,7 @@ namespace
 
         std::vector<IndexSet> component_dofs;
         for (unsigned int c = 0; c < dim; ++c)
-          {
-            std::vector<bool> mask(fluid.fe.n_components(), false);
-            mask[c] = true;
-            component_dofs.push_back(
-              DoFTools::extract_dofs(fluid.dof_handler, ComponentMask(mask)));
-          }
+          component_dofs.push_back(fluid.velocity_dofs(c));
 
         for (const std::string kernel : {"rkpm", "fe", "peskin4"})
           {

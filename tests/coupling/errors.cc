@@ -4,8 +4,6 @@
 // a non-positive dilation, a fluid element without Q1 velocity. Also: a
 // changed mesh is detected and the transfer rebuilds, and move_points()
 // without a rebuild refuses.
-#include <ifem/base/exceptions.h>
-
 #include <deal.II/base/parameter_handler.h>
 
 #include <iostream>
@@ -17,21 +15,6 @@ using namespace coupling_tests;
 
 namespace
 {
-  template <typename F>
-  std::string
-  error_of(const F &f)
-  {
-    try
-      {
-        f();
-      }
-    catch (const ifem::InputError &e)
-      {
-        return e.what();
-      }
-    return "";
-  }
-
   bool
   contains(const std::string &s, const std::string &what)
   {
@@ -137,7 +120,7 @@ namespace
                                   " set Dilation factor = 1.7\nend\n");
       ifem::coupling::Transfer<dim> t(prm);
       ifem_tests::check(d + "kernel from prm",
-                        t.get_kernel() == ifem::coupling::Kernel::fe
+                        t.get_kernel().name() == "fe"
                           && t.get_dilation_factor() == 1.7);
     }
 
@@ -174,12 +157,7 @@ namespace
       t.reinit(f.dof_handler, f.constraints, points);
       const auto n_weights = t.n_local_weights();
       f.tria.refine_global(1);
-      f.dof_handler.distribute_dofs(f.fe);
-      f.owned    = f.dof_handler.locally_owned_dofs();
-      f.relevant = DoFTools::extract_locally_relevant_dofs(f.dof_handler);
-      f.constraints.clear();
-      f.constraints.reinit(f.relevant);
-      f.constraints.close();
+      f.reset_dofs();
       const std::string e = error_of([&]() { t.move_points(points); });
       std::cout << d << e << std::endl;
       ifem_tests::check(d + "stale mesh refused", contains(e, "mesh changed"));

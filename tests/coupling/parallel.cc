@@ -56,13 +56,8 @@ namespace
                                          support);
     std::map<Key, double> result;
     for (unsigned int c = 0; c < dim; ++c)
-      {
-        std::vector<bool> mask(fluid.fe.n_components(), false);
-        mask[c] = true;
-        for (const auto i :
-             DoFTools::extract_dofs(fluid.dof_handler, ComponentMask(mask)))
-          result[key(support.at(i), c)] = v[i];
-      }
+      for (const auto i : fluid.velocity_dofs(c))
+        result[key(support.at(i), c)] = v[i];
     return result;
   }
 
@@ -77,14 +72,9 @@ namespace
     const auto         points = random_points<dim>(n_points, true, 17);
     std::mt19937       gen(23);
     std::uniform_real_distribution<double> u(-1., 1.);
-    std::vector<Tensor<1, dim>>            forces(points.size());
-    std::vector<double>                    masses(points.size());
-    for (unsigned int i = 0; i < points.size(); ++i)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          forces[i][d] = u(gen);
-        masses[i] = 1. + u(gen);
-      }
+    std::vector<Tensor<1, dim>>            forces;
+    std::vector<double>                    masses;
+    random_loads(gen, points.size(), forces, masses);
     std::vector<Point<dim>> moved = points;
     for (unsigned int i = 0; i < points.size(); ++i)
       for (unsigned int d = 0; d < dim; ++d)

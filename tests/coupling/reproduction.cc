@@ -18,26 +18,6 @@ using namespace coupling_tests;
 namespace
 {
   template <int dim>
-  std::pair<double, double>
-  reproduction_error(const ifem::coupling::Transfer<dim> &transfer)
-  {
-    double e0 = 0, e1 = 0;
-    for (unsigned int i = 0; i < transfer.n_points(); ++i)
-      {
-        double         sum = 0;
-        Tensor<1, dim> first;
-        for (const auto &w : transfer.local_weights(i))
-          {
-            sum += w.second;
-            first += w.second * (w.first - transfer.get_points()[i]);
-          }
-        e0 = std::max(e0, std::abs(sum - 1.));
-        e1 = std::max(e1, first.norm());
-      }
-    return {e0, e1};
-  }
-
-  template <int dim>
   void
   run(const unsigned int level, const unsigned int n_points)
   {
@@ -76,13 +56,7 @@ namespace
     {
       Fluid<dim> fluid(MeshKind::uniform, level);
       GridTools::distort_random(0.25, fluid.tria, true, 7);
-      fluid.dof_handler.distribute_dofs(fluid.fe);
-      fluid.owned = fluid.dof_handler.locally_owned_dofs();
-      fluid.relevant
-        = DoFTools::extract_locally_relevant_dofs(fluid.dof_handler);
-      fluid.constraints.clear();
-      fluid.constraints.reinit(fluid.relevant);
-      fluid.constraints.close();
+      fluid.reset_dofs();
       Tensor<2, dim> A;
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int j = 0; j < dim; ++j)

@@ -9,7 +9,10 @@
 #ifndef ifem_coupling_transfer_h
 #define ifem_coupling_transfer_h
 
-#include <deal.II/base/bounding_box.h>
+#include <ifem/coupling/fluid_nodes.h>
+#include <ifem/coupling/kernel.h>
+#include <ifem/coupling/parameters.h>
+
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -18,12 +21,10 @@
 #include <deal.II/grid/grid_tools_cache.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_vector.h>
-#include <deal.II/numerics/rtree.h>
 
 #include <array>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -36,44 +37,6 @@ namespace ifem
     using namespace dealii;
 
     /**
-     * The discrete delta function.
-     * - `rkpm`: reproducing kernel (cubic B-spline window of dilation
-     *   a = c h per node and direction, linear correction through the
-     *   moment matrix, nodal volumes = lumped share of the cells around the
-     *   node). Reproduces constants and linear functions on any mesh.
-     * - `fe`: the Q1 shape functions of the fluid cell that holds the point
-     *   (spreading is their transpose).
-     * - `peskin4`: Peskin's 4-point kernel scaled by the local cell size h
-     *   of each node, times the nodal volume. Reproduces constants and
-     *   linear functions only on a uniform mesh away from the boundary.
-     */
-    enum class Kernel
-    {
-      rkpm,
-      fe,
-      peskin4
-    };
-
-    /**
-     * The kernel called @p name (`rkpm`, `fe`, `peskin4`); InputError
-     * naming `Coupling/Kernel` otherwise.
-     */
-    Kernel
-    kernel_from_name(const std::string &name);
-
-    /** The name of @p kernel, as kernel_from_name() reads it. */
-    std::string
-    kernel_name(const Kernel kernel);
-
-    /** The cubic B-spline window w(z) (support |z| < 2, integral 1). */
-    double
-    cubic_bspline(const double z);
-
-    /** Peskin's 4-point function phi(r) (support |r| < 2, integral 1). */
-    double
-    peskin4(const double r);
-
-    /**
      * Transfer between a fluid DoFHandler and a set of points that every
      * rank knows identically (the solid nodes of a parallel::shared or
      * serial solid mesh; any point cloud).
@@ -84,6 +47,10 @@ namespace ifem
      * `first_velocity_component`, e.g. FESystem(FE_Q(1)^dim, FE_Q(1)) with
      * velocity components 0..dim-1 and the pressure at dim, or a plain
      * FESystem(FE_Q(1)^dim). Cells are mapped by MappingQ1.
+     *
+     * The weights phi_J(x_I) are the kernel's (a Kernel<dim> strategy made
+     * by name through the KernelRegistry); Transfer finds the fluid nodes
+     * and the cells that hold the points, and applies the weights.
      *
      * What each rank computes: the weights phi_J(x_I) of the fluid nodes J
      * that it owns (rkpm, peskin4), or of the nodes of the locally owned
@@ -120,15 +87,17 @@ namespace ifem
     class Transfer
     {
     public:
-      /** A transfer with the given kernel and dilation factor c (rkpm). */
-      explicit Transfer(const Kernel kernel          = Kernel::rkpm,
-                        const double dilation_factor = 1.2);
+      /**
+       * A transfer with the kernel of @p parameters (validated: InputError
+       * naming `Coupling/Kernel` or `Coupling/Dilation factor`).
+       */
+      explicit Transfer(const TransferParameters &parameters);
 
-      /** The same, kernel by name. */
-      explicit Transfer(const std::string &kernel,
+      /** The same with the kernel by name and the dilation factor c. */
+      explicit Transfer(const std::string &kernel          = "rkpm",
                         const double       dilation_factor = 1.2);
 
-      /** Reads the kernel from subsection `Coupling` of @p prm. */
+      /** Parses subsection `Coupling` of @p prm, then as above. */
       explicit Transfer(ParameterHandler &prm);
 
       ~Transfer();
@@ -138,14 +107,14 @@ namespace ifem
       operator=(const Transfer &)
         = delete;
 
-      /**
-       * Subsection `Coupling`: `Kernel` (rkpm | fe | peskin4), `Dilation
-       * factor` (c in a = c h, rkpm only).
-       */
+      /** TransferParameters::declare_parameters(). */
       static void
       declare_parameters(ParameterHandler &prm);
 
-      /** Reads subsection `Coupling`; the next reinit() rebuilds all data. */
+      /**
+       * Reads subsection `Coupling` and makes its kernel; the next reinit()
+       * rebuilds all data.
+       */
       void
       parse_parameters(ParameterHandler &prm);
 
@@ -226,9 +195,14 @@ namespace ifem
       const std::vector<Point<dim>> &
       get_points() const;
 
-      Kernel
+      /** The kernel, e.g. get_kernel().name() == "rkpm". */
+      const Kernel<dim> &
       get_kernel() const;
 
+      const TransferParameters &
+      get_parameters() const;
+
+      /** `Coupling/Dilation factor` (what the rkpm window uses). */
       double
       get_dilation_factor() const;
 
@@ -280,12 +254,19 @@ namespace ifem
       void
       locate_points();
 
+      /**
+       * N_J(x_I) and grad N_J(x_I) in the cell that holds each owned point:
+       * the rows @p cell_values and gradient_rows.
+       */
+      void
+      compute_cell_rows(WeightRows<double> &cell_values);
+
       /** The (node, weight) pairs of each point. */
       void
       compute_weights();
 
-      Kernel kernel;
-      double dilation_factor;
+      TransferParameters           parameters;
+      std::unique_ptr<Kernel<dim>> kernel;
 
       const DoFHandler<dim>           *dof_handler     = nullptr;
       const AffineConstraints<double> *constraints     = nullptr;
@@ -301,19 +282,7 @@ namespace ifem
       bool                                   mesh_changed = true;
 
       /** The Q1 velocity nodes of the owned and ghost cells. */
-      std::vector<Point<dim>>                               node_position;
-      std::vector<std::array<types::global_dof_index, dim>> node_dofs;
-      /** Lumped volume and cell size per direction (owned nodes only). */
-      std::vector<double>                                       node_volume;
-      std::vector<Tensor<1, dim>>                               node_h;
-      std::vector<bool>                                         node_owned;
-      std::unordered_map<types::global_dof_index, unsigned int> node_of_dof;
-
-      /** For each cell vertex, the component-`first` DoF of the system. */
-      std::vector<std::array<unsigned int, dim>> vertex_to_system;
-
-      /** The supports of the owned nodes (rkpm, peskin4). */
-      RTree<std::pair<BoundingBox<dim>, unsigned int>> support_tree;
+      FluidNodes<dim> nodes;
 
       std::vector<Point<dim>> points;
       /** Per point: the owning rank; on it, the cell and the unit point. */
@@ -321,15 +290,11 @@ namespace ifem
       std::vector<typename DoFHandler<dim>::active_cell_iterator> point_cell;
       std::vector<Point<dim>>                                     point_unit;
 
-      /** Compressed rows: the weights phi_J(x_I), J local nodes. */
-      std::vector<unsigned int> weight_start;
-      std::vector<unsigned int> weight_node;
-      std::vector<double>       weight_value;
+      /** phi_J(x_I), J local nodes. */
+      WeightRows<double> weights;
 
-      /** Compressed rows: grad N_J(x_I) in the holding cell (owned points). */
-      std::vector<unsigned int>   gradient_start;
-      std::vector<unsigned int>   gradient_node;
-      std::vector<Tensor<1, dim>> gradient_value;
+      /** grad N_J(x_I) in the holding cell (owned points). */
+      WeightRows<Tensor<1, dim>> gradient_rows;
 
       /** The nodes that appear in the rows above. */
       std::vector<unsigned int> used_nodes;
