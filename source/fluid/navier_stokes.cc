@@ -233,6 +233,7 @@ namespace ifem
       has_external_force = false;
       has_extra_mass     = false;
       jacobian_valid     = false;
+      resolvable         = false;
       lumped_mass.clear();
       direct_solver.reset();
       preconditioner.reset();
@@ -1277,8 +1278,9 @@ namespace ifem
     SolveInfo
     NavierStokes<dim>::solve_steady()
     {
-      bdf    = {{0., 0., 0.}};
-      bdf_dt = 0;
+      bdf        = {{0., 0., 0.}};
+      bdf_dt     = 0;
+      resolvable = false;
       make_constraints(current_time);
       use_stabilization_state = false;
       const SolveInfo info    = newton("steady solve");
@@ -1293,12 +1295,43 @@ namespace ifem
       if (params.time.is_steady())
         throw InputError("Time stepping/Scheme = steady: NavierStokes::"
                          "advance() needs bdf1 or bdf2");
-      const TrilinosWrappers::MPI::Vector last_old   = old_solution;
-      const TrilinosWrappers::MPI::Vector last_older = older_solution;
-      const std::array<double, 3>         last_bdf   = bdf;
+      begin_time_step();
+      return solve_time_step(time_step_name());
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::resolve()
+    {
+      AssertThrow(resolvable,
+                  ExcMessage("NavierStokes::resolve() needs a time step "
+                             "that advance() took (not undone by setup(), "
+                             "load(), refine_flagged_cells(), solve_steady() "
+                             "or a failed solve)"));
+      return solve_time_step(time_step_name() + ", re-solve");
+    }
+
+    template <int dim>
+    std::string
+    NavierStokes<dim>::time_step_name() const
+    {
+      return "time step " + std::to_string(current_step)
+             + " (t = " + Utilities::to_string(current_time) + ")";
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::begin_time_step()
+    {
+      resolvable                 = false;
+      step_start_older_solution  = older_solution;
+      step_start_time_derivative = time_derivative;
+      step_start_bdf             = bdf;
+      step_start_time            = current_time;
       // The size of the last step: it differs from dt only after a
       // restart with another Time step (load(prefix, true)).
       const double dt_last = bdf_dt > 0. ? bdf_dt : params.time.dt;
+      step_start_bdf_dt    = dt_last;
       const double w       = params.time.dt / dt_last;
       older_solution       = old_solution;
       old_solution         = solution;
@@ -1325,39 +1358,61 @@ namespace ifem
       use_stabilization_state = params.tau_extrapolated;
       if (use_stabilization_state)
         {
-          // The extrapolation: the Newton start above (u^n in step 1).
+          // The extrapolation: the Newton start above (u^n in step 1). It
+          // stays for every solve of this step (resolve()).
           stabilization_state.reinit(owned_dofs, relevant_dofs, comm);
           stabilization_state = current_step >= 2 ? solution : old_solution;
         }
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::solve_time_step(const std::string &what)
+    {
       try
         {
-          const SolveInfo info
-            = newton("time step " + std::to_string(current_step)
-                     + " (t = " + Utilities::to_string(current_time) + ")");
-          TrilinosWrappers::MPI::Vector dudt(owned_dofs, comm),
-            tmp(owned_dofs, comm);
-          dudt = solution;
-          dudt *= bdf[0] / bdf_dt;
-          tmp = old_solution;
-          dudt.add(bdf[1] / bdf_dt, tmp);
-          tmp = older_solution;
-          dudt.add(bdf[2] / bdf_dt, tmp);
-          time_derivative = dudt;
+          const SolveInfo info = newton(what);
+          compute_time_derivative();
+          resolvable = true;
           return info;
         }
       catch (const SolverFailure &)
         {
           // Back to the last good state, so the caller can write it.
-          solution       = old_solution;
-          old_solution   = last_old;
-          older_solution = last_older;
-          bdf            = last_bdf;
-          bdf_dt         = dt_last;
-          --current_step;
-          current_time -= params.time.dt;
-          make_constraints(current_time);
+          roll_back_time_step();
           throw;
         }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::compute_time_derivative()
+    {
+      TrilinosWrappers::MPI::Vector dudt(owned_dofs, comm),
+        tmp(owned_dofs, comm);
+      dudt = solution;
+      dudt *= bdf[0] / bdf_dt;
+      tmp = old_solution;
+      dudt.add(bdf[1] / bdf_dt, tmp);
+      tmp = older_solution;
+      dudt.add(bdf[2] / bdf_dt, tmp);
+      time_derivative = dudt;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::roll_back_time_step()
+    {
+      resolvable      = false;
+      solution        = old_solution;
+      old_solution    = older_solution;
+      older_solution  = step_start_older_solution;
+      time_derivative = step_start_time_derivative;
+      bdf             = step_start_bdf;
+      bdf_dt          = step_start_bdf_dt;
+      --current_step;
+      current_time = step_start_time;
+      make_constraints(current_time);
     }
 
     template <int dim>

@@ -103,3 +103,7 @@ ifem_add_test(NAME fluid_coupling_term SOURCE coupling_term.cc COMPONENTS base f
 # pressure gives u = 0 exactly with it, a spurious flow without.
 ifem_add_test(NAME fluid_force_residual SOURCE force_residual.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_force_residual SOURCE force_residual.cc COMPONENTS base fluid MPI 2)
+# NavierStokes::resolve(): a step solved again with another force equals the
+# step taken with it; a failed solve restores the state before the step.
+ifem_add_test(NAME fluid_resolve SOURCE resolve.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_resolve SOURCE resolve.cc COMPONENTS base fluid MPI 2)

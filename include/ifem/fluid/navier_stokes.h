@@ -180,6 +180,33 @@ namespace ifem
       advance();
 
       /**
+       * Solves the time step that the last advance() took once more: the
+       * same time, dt, BDF coefficients, old solutions and constraints,
+       * from the present solution (the last solve's, or what
+       * set_solution() put there), with the external force, extra mass,
+       * body force and coupling term that are set now. This is the solve of
+       * a coupling sub-iteration: it uses the same Newton method as
+       * advance(), so every `Nonlinear solver` and `Linear solver` option
+       * applies (line search, `Jacobian reuse`: the Jacobian kept from the
+       * step is used while it contracts, the direct solver, GMRES with ILU
+       * or AMG), and with `Stabilization/Tau state = extrapolated` tau
+       * stays the one of the step. The time derivative is then recomputed
+       * as advance() computes it.
+       *
+       * On SolverFailure the state before the time step is restored, as
+       * advance() does (solution u^n, time, step number, old solutions,
+       * BDF coefficients, time derivative), so that the caller can write
+       * the last good state, and the exception is rethrown.
+       *
+       * It may be called any number of times after a successful advance();
+       * setup(), load(), refine_flagged_cells(), solve_steady() and a
+       * failed advance() or resolve() end that (resolve() then throws an
+       * ExcMessage).
+       */
+      SolveInfo
+      resolve();
+
+      /**
        * Refines and coarsens the cells the caller has flagged on
        * get_triangulation(), transferring the solution and the old
        * solutions, and rebuilds DoFs, constraints and matrices. A set
@@ -418,6 +445,25 @@ namespace ifem
       assemble_coupling_term(
         const TrilinosWrappers::MPI::Vector &evaluation_point,
         const bool                           assemble_matrix);
+      /** The name of the current time step in messages. */
+      std::string
+      time_step_name() const;
+      /** Shifts the solutions, sets time, step, BDF coefficients,
+          constraints, the Newton start and the tau state of a new time
+          step, and keeps what roll_back_time_step() needs. */
+      void
+      begin_time_step();
+      /** Newton on the current time step and the new time derivative; on
+          SolverFailure the state before the step is restored and the
+          exception rethrown. */
+      SolveInfo
+      solve_time_step(const std::string &what);
+      /** time_derivative = (a_0 u^{n+1} + a_1 u^n + a_2 u^{n-1}) / dt. */
+      void
+      compute_time_derivative();
+      /** Back to the state before begin_time_step(). */
+      void
+      roll_back_time_step();
       /** Newton on the current step; returns its statistics or throws. */
       SolveInfo
       newton(const std::string &what);
@@ -489,6 +535,16 @@ namespace ifem
       std::vector<std::unique_ptr<Function<dim>>> boundary_functions;
       std::shared_ptr<Function<dim>>              body_force;
       std::unique_ptr<Function<dim>>              pressure_value;
+
+      /** The state before the current time step, for
+          roll_back_time_step(); resolvable: a successful advance() took
+          the current step, so resolve() may solve it again. */
+      TrilinosWrappers::MPI::Vector step_start_older_solution;
+      TrilinosWrappers::MPI::Vector step_start_time_derivative;
+      std::array<double, 3>         step_start_bdf    = {{0., 0., 0.}};
+      double                        step_start_bdf_dt = 0.;
+      double                        step_start_time   = 0.;
+      bool                          resolvable        = false;
 
       std::array<double, 3> bdf          = {{0., 0., 0.}};
       double                bdf_dt       = 0.;
