@@ -5,6 +5,7 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/base/functions.h>
 #include <ifem/base/statistics.h>
+#include <ifem/coupling/parameters.h>
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/monitors.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -97,6 +98,7 @@ namespace ifem
         gravity[d] = params.gravity[d];
       monitors = std::make_unique<fluid::Monitors<dim>>();
       monitors->parse_parameters(prm);
+      coupling_params.parse_parameters(prm);
 
       for (const auto &name : params.solids)
         {
@@ -114,29 +116,28 @@ namespace ifem
             }
           try
             {
-              solid::SolidParameters solid_params;
+              solid::SolidParameters<dim> solid_params;
               solid_params.parse_parameters(prm);
               prm.leave_subsection();
-              // The solid's field files go into a folder of the FSI output.
-              solid_params.output.directory    = output.file(name);
-              solid_params.output.write_fields = output.write_fields;
               for (const auto &entry : solid_params.set_entries_unused_in_fsi())
                 throw InputError(entry
                                  + ": not used by Problem type = fsi (the "
-                                   "solid moves with the fluid); remove it");
-              s->solid = std::make_unique<solid::Solid<dim>>(solid_params, comm);
+                                   "solid moves with the fluid, FSI/Gravity "
+                                   "acts on it, and the FSI Output decides "
+                                   "its output); remove the entry");
+              // The solid's field files go into a folder of the FSI output.
+              solid_params.output.directory    = output.file(name);
+              solid_params.output.write_fields = output.write_fields;
+              s->solid
+                = std::make_unique<solid::Solid<dim>>(solid_params, comm);
             }
           catch (const InputError &e)
             {
               throw InputError(name + "/" + e.what());
             }
-          s->rho            = s->solid->density();
-          s->monitor_points = s->solid->monitor_points();
-          s->node_dofs      = s->solid->node_dof_indices();
-          s->fixed          = s->solid->clamped_components();
-          s->has_fixed      = s->solid->has_clamped_components();
-          s->nodes          = std::make_unique<coupling::Transfer<dim>>(prm);
-          s->qpoints = std::make_unique<coupling::Transfer<dim>>(prm);
+          s->nodes = std::make_unique<coupling::Transfer<dim>>(coupling_params);
+          s->qpoints
+            = std::make_unique<coupling::Transfer<dim>>(coupling_params);
           solids.push_back(std::move(s));
         }
       for (const auto &name : params.force_solids)
@@ -316,13 +317,14 @@ namespace ifem
           if (params.spreads_mass())
             {
               const std::vector<double> row_sum = s->solid->lumped_mass();
-              const double drho = std::max(s->rho - ns->density(), 0.);
-              s->lumped_mass.assign(s->node_dofs.size(), 0.);
-              for (unsigned int n = 0; n < s->node_dofs.size(); ++n)
+              const double              drho
+                = std::max(s->solid->density() - ns->density(), 0.);
+              s->lumped_mass.assign(s->node_dofs().size(), 0.);
+              for (unsigned int n = 0; n < s->node_dofs().size(); ++n)
                 {
                   bool all_fixed = true;
                   for (unsigned int d = 0; d < dim; ++d)
-                    all_fixed = all_fixed && s->fixed[n][d];
+                    all_fixed = all_fixed && s->fixed()[n][d];
                   // a node held in every component does not move: its mass
                   // is the support's
                   if (!all_fixed)
@@ -541,8 +543,8 @@ namespace ifem
       const auto near = [&](const auto &cell) {
         const double h      = cell->diameter() / std::sqrt(double(dim));
         const double h_fine = h / std::pow(2., double(target) - cell->level());
-        const double r =
-          params.refinement_band * c * h_fine + 0.5 * cell->diameter();
+        const double r
+          = params.refinement_band * c * h_fine + 0.5 * cell->diameter();
         const Point<dim> centre = cell->center();
         for (unsigned int i = 0; i < x.size(); ++i)
           {

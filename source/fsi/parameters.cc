@@ -203,11 +203,10 @@ namespace ifem
                         Patterns::Double(0., 1.),
                         "subiterated: Aitken's first relaxation factor.");
       prm.leave_subsection();
-
     }
 
     void
-    FSIParameters::parse_parameters(ParameterHandler &prm,
+    FSIParameters::parse_parameters(ParameterHandler  &prm,
                                     const unsigned int dim)
     {
       prm.enter_subsection("Output");
@@ -216,10 +215,10 @@ namespace ifem
       prm.leave_subsection();
 
       prm.enter_subsection("FSI");
-      solids       = split_names(prm.get("Solids"));
-      force_solids = split_names(prm.get("Force solids"));
-      scheme       = coupling_scheme_from_name(prm.get("Coupling scheme"));
-      heun_update  = prm.get("Position update") == "heun";
+      solids            = split_names(prm.get("Solids"));
+      force_solids      = split_names(prm.get("Force solids"));
+      scheme            = coupling_scheme_from_name(prm.get("Coupling scheme"));
+      heun_update       = prm.get("Position update") == "heun";
       excess_convection = prm.get_bool("Excess convection");
       const auto g      = Utilities::string_to_double(
         Utilities::split_string_list(prm.get("Gravity"), ','));

@@ -28,10 +28,18 @@ namespace ifem
       std::string                              name;
       std::unique_ptr<solid::Solid<dim>>       solid;
       std::unique_ptr<coupling::Transfer<dim>> nodes, qpoints;
+      /** The components the solid's Dirichlet boundaries hold, per node. */
+      const std::vector<std::array<bool, dim>> &
+      fixed() const
+      {
+        return solid->clamped_components();
+      }
       /** The DoFs of each node (node order of the solid). */
-      std::vector<std::array<types::global_dof_index, dim>> node_dofs;
-      /** Components held fixed by the solid's Dirichlet boundaries. */
-      std::vector<std::array<bool, dim>> fixed;
+      const std::vector<std::array<types::global_dof_index, dim>> &
+      node_dofs() const
+      {
+        return solid->node_dof_indices();
+      }
       /** v_s^n and v_s^{n-1}. */
       std::vector<Tensor<1, dim>> v, v_old;
       /** d^n at the start of the step (restored after a failure). */
@@ -39,12 +47,8 @@ namespace ifem
       /** The last FSI force (Eq. 13a) and its spread image. */
       std::vector<Tensor<1, dim>>                           force;
       TrilinosWrappers::MPI::Vector                         spread;
-      std::vector<std::pair<std::string, Point<dim>>>       monitor_points;
       std::vector<std::unique_ptr<physics::ForceTerm<dim>>> terms;
-      double                                                rho      = 1;
       double                                                volume_0 = 0;
-      /** Whether any node component is held by a Dirichlet boundary. */
-      bool has_fixed = false;
       /**
        * The FSI force on the held components of the last force evaluation:
        * the reaction of the support. It is not spread: the support (e.g.

@@ -86,7 +86,7 @@ namespace ifem
                                         s->elastic_force_n);
           for (unsigned int n = 0; n < s->force.size(); ++n)
             for (unsigned int d = 0; d < dim; ++d)
-              if (!s->fixed[n][d])
+              if (!s->fixed()[n][d])
                 s->force[n][d] += s->elastic_force_n[n][d];
         }
       ns->set_external_force(spread_forces()); // Eq. 13b
@@ -95,7 +95,8 @@ namespace ifem
         // a2 d^{n-1}) / dt = v^{n+1}, the fluid's BDF rule
         TimerOutput::Scope scope(timer, "coupling: implicit blocks");
         const double       dt = fluid_params.time.dt;
-        const auto a = fluid_params.time.bdf_coefficients(ns->step_number() + 1);
+        const auto         a
+          = fluid_params.time.bdf_coefficients(ns->step_number() + 1);
         if (!elastic_term)
           elastic_term = std::make_shared<ImplicitElasticity<dim>>();
         elastic_term->clear();
@@ -103,15 +104,18 @@ namespace ifem
           {
             const Vector<double> &d_n  = s->solid->displacement();
             Vector<double>        base = d_n;
-            for (unsigned int n = 0; n < s->node_dofs.size(); ++n)
+            for (unsigned int n = 0; n < s->node_dofs().size(); ++n)
               for (unsigned int c = 0; c < dim; ++c)
-                if (!s->fixed[n][c])
+                if (!s->fixed()[n][c])
                   {
-                    const auto g = s->node_dofs[n][c];
+                    const auto g = s->node_dofs()[n][c];
                     base[g]      = -(a[1] * d_n[g] + a[2] * s->u_old[g]) / a[0];
                   }
-            elastic_term->add_solid(
-              *s->solid, *s->nodes, s->fixed, base, dt / a[0]);
+            elastic_term->add_solid(*s->solid,
+                                    *s->nodes,
+                                    s->fixed(),
+                                    base,
+                                    dt / a[0]);
           }
         ns->set_coupling_term(elastic_term);
       }
@@ -130,14 +134,15 @@ namespace ifem
           auto                       &s = *solids[i];
           std::vector<Tensor<1, dim>> f;
           const double                jmin = s.solid->elastic_nodal_force(
-            elastic_term->displacement(i, result.velocities[i]), f);
+            elastic_term->displacement(i, result.velocities[i]),
+            f);
           if (!(jmin > 0))
             throw SolverFailure("an element of solid '" + s.name
                                 + "' inverts (min J = " + std::to_string(jmin)
                                 + ")");
           for (unsigned int n = 0; n < f.size(); ++n)
             for (unsigned int d = 0; d < dim; ++d)
-              if (s.fixed[n][d])
+              if (s.fixed()[n][d])
                 s.support_force[d] += s.elastic_force_n[n][d] - f[n][d];
               else
                 s.force[n][d] -= f[n][d];
@@ -155,8 +160,8 @@ namespace ifem
       // A fixed point on the solid velocity v^{n+1}: positions
       // x^n + dt v_k, the force there with a = (v_k - v^n) / dt, the fluid
       // step, interpolation; Aitken's relaxation of v_k.
-      const double dt = fluid_params.time.dt;
-      StepResult   result;
+      const double                             dt = fluid_params.time.dt;
+      StepResult                               result;
       std::vector<std::vector<Tensor<1, dim>>> v_k(solids.size());
       for (unsigned int i = 0; i < solids.size(); ++i)
         v_k[i] = solids[i]->v;

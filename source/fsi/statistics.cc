@@ -11,6 +11,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+
 #include <deal.II/fe/fe_values.h>
 
 #include <iomanip>
@@ -50,25 +51,10 @@ namespace ifem
     Tensor<1, dim>
     FSIProblem<dim>::solid_excess_momentum(const unsigned int i) const
     {
-      const SolidData &s  = *solids[i];
-      const auto      &dh = s.solid->get_dof_handler();
-      Vector<double>   v(dh.n_dofs());
-      for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          v[s.node_dofs[n][d]] = s.v[n][d];
-      const Quadrature<dim> &quad = s.solid->quadrature();
-      FEValues<dim> fv(dh.get_fe(), quad, update_values | update_JxW_values);
-      std::vector<Tensor<1, dim>> vq(quad.size());
-      Tensor<1, dim>              m;
+      const SolidData &s = *solids[i];
       // every rank holds the whole solid: no communication needed
-      for (const auto &cell : dh.active_cell_iterators())
-        {
-          fv.reinit(cell);
-          fv[FEValuesExtractors::Vector(0)].get_function_values(v, vq);
-          for (unsigned int q = 0; q < quad.size(); ++q)
-            m += vq[q] * fv.JxW(q);
-        }
-      return (s.rho - ns->density()) * m;
+      const Tensor<1, dim> m = s.solid->velocity_integral(s.v);
+      return (s.solid->density() - ns->density()) * m;
     }
 
     template <int dim>
@@ -85,48 +71,15 @@ namespace ifem
     Tensor<1, dim>
     FSIProblem<dim>::record_solid_statistics(SolidData &s)
     {
-      Statistics &st  = *statistics;
-      const char *xyz = "xyz";
-      const auto    &dh = s.solid->get_dof_handler();
-      Vector<double> v(dh.n_dofs());
-      for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          v[s.node_dofs[n][d]] = s.v[n][d];
-      const Quadrature<dim>      &quad = s.solid->quadrature();
-      FEValues<dim>               fv(dh.get_fe(),
-                       quad,
-                       update_values | update_gradients
-                         | update_quadrature_points | update_JxW_values);
-      std::vector<Tensor<1, dim>> uq(quad.size()), vq(quad.size());
-      std::vector<Tensor<2, dim>> G(quad.size());
-      double                      V = 0, V0 = 0, kinetic = 0;
-      Tensor<1, dim>              centre, mean_v;
-      for (const auto &cell : dh.active_cell_iterators())
-        {
-          fv.reinit(cell);
-          fv[FEValuesExtractors::Vector(0)]
-            .get_function_values(s.solid->displacement(), uq);
-          fv[FEValuesExtractors::Vector(0)]
-            .get_function_gradients(s.solid->displacement(), G);
-          fv[FEValuesExtractors::Vector(0)].get_function_values(v, vq);
-          for (unsigned int q = 0; q < quad.size(); ++q)
-            {
-              Tensor<2, dim> F = G[q];
-              for (unsigned int d = 0; d < dim; ++d)
-                F[d][d] += 1.;
-              const double JxW = fv.JxW(q);
-              V0 += JxW;
-              V += determinant(F) * JxW;
-              centre += (fv.quadrature_point(q) + uq[q]) * JxW;
-              mean_v += vq[q] * JxW;
-              kinetic += 0.5 * s.rho * (vq[q] * vq[q]) * JxW;
-            }
-        }
-      // centre of mass and mean velocity: the reference measure is the
-      // mass measure of a solid of uniform density
-      centre /= V0;
-      mean_v /= V0;
-      const std::string &N = s.name;
+      Statistics                      &st        = *statistics;
+      const char                      *xyz       = "xyz";
+      const solid::SolidIntegrals<dim> integrals = s.solid->integrals(s.v);
+      const double                     V0        = integrals.reference_volume;
+      const double                     V         = integrals.volume;
+      const Tensor<1, dim>            &centre    = integrals.centroid;
+      const Tensor<1, dim>            &mean_v    = integrals.mean_velocity;
+      const double                     kinetic   = integrals.kinetic_energy;
+      const std::string               &N         = s.name;
       for (unsigned int d = 0; d < dim; ++d)
         st.add_value(N + "_" + xyz[d], centre[d]);
       for (unsigned int d = 0; d < dim; ++d)
@@ -164,11 +117,11 @@ namespace ifem
       const Tensor<1, dim> fluid_on_solid
         = ns->density() / dt * (v_int - s.velocity_integral) - F_fluid
           - (params.spreads_mass() && ns->step_number() > 0 ? s.implicit_inertia
-                                                     : Tensor<1, dim>());
-      s.velocity_integral              = v_int;
+                                                            : Tensor<1, dim>());
+      s.velocity_integral = v_int;
       for (unsigned int d = 0; d < dim; ++d)
         st.add_value(N + "_fluid_force_" + xyz[d], fluid_on_solid[d]);
-      if (s.has_fixed)
+      if (s.solid->has_clamped_components())
         for (unsigned int d = 0; d < dim; ++d)
           st.add_value(N + "_support_force_" + xyz[d], s.support_force[d]);
       st.add_value(N + "_power", s.power_solid);
@@ -176,11 +129,11 @@ namespace ifem
                    std::abs(s.power_fluid - s.power_solid));
       st.add_value(N + "_kinetic_energy", kinetic);
       st.add_value(N + "_strain_energy", s.solid->strain_energy());
-      for (const auto &m : s.monitor_points)
+      for (const auto &m : s.solid->monitor_points())
         {
-          const Tensor<1, dim> u = s.solid->point_displacement(m.second);
+          const Tensor<1, dim> u = s.solid->point_displacement(m.point);
           for (unsigned int d = 0; d < dim; ++d)
-            st.add_value(m.first + "_u" + xyz[d], u[d]);
+            st.add_value(m.name + "_u" + xyz[d], u[d]);
         }
       return fluid_on_solid;
     }

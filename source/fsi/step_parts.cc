@@ -42,7 +42,7 @@ namespace ifem
       // negative excess mass in the fluid's mass term would leave the
       // fictitious fluid with (nearly) no mass (the fluid's Newton fails at
       // rho_s = 0.1 rho_f).
-      if (s.rho < ns->density())
+      if (s.solid->density() < ns->density())
         return lagged_acceleration(s);
       std::vector<Tensor<1, dim>> acc(s.v.size());
       if (params.excess_convection)
@@ -59,7 +59,7 @@ namespace ifem
           s.nodes->interpolate(ns->get_solution(), v_here);
           for (unsigned int n = 0; n < acc.size(); ++n)
             for (unsigned int d = 0; d < dim; ++d)
-              if (!s.fixed[n][d])
+              if (!s.fixed()[n][d])
                 acc[n][d] = (v_here[n][d] - s.v[n][d]) / dt;
         }
       return acc;
@@ -83,7 +83,11 @@ namespace ifem
                        const unsigned int q,
                        const Point<dim> &) { return grad[cell * n_q + q]; };
 
+      // f_ext beyond gravity: the solid's own surface loads (`Traction
+      // boundaries`, `Pressure boundaries`) and the physics terms
       std::vector<Tensor<1, dim>> extra;
+      if (s.solid->has_surface_loads())
+        extra = s.solid->surface_load_nodal_forces(ns->time());
       if (!s.terms.empty())
         {
           extra.resize(s.v.size());
@@ -108,11 +112,11 @@ namespace ifem
       // clamped end: the elastic stress that holds the flag to the
       // cylinder). Spread, it would push the fluid next to the clamp with
       // the load the support carries; it belongs to the support.
-      s.force           = f.total;
-      s.support_force   = Tensor<1, dim>();
+      s.force         = f.total;
+      s.support_force = Tensor<1, dim>();
       for (unsigned int n = 0; n < s.force.size(); ++n)
         for (unsigned int d = 0; d < dim; ++d)
-          if (s.fixed[n][d])
+          if (s.fixed()[n][d])
             {
               s.support_force[d] += s.force[n][d];
               s.force[n][d] = 0.;
@@ -177,7 +181,7 @@ namespace ifem
             solids[i]->nodes->interpolate(ns->get_solution(), v[i]);
             for (unsigned int n = 0; n < v[i].size(); ++n)
               for (unsigned int d = 0; d < dim; ++d)
-                if (solids[i]->fixed[n][d])
+                if (solids[i]->fixed()[n][d])
                   v[i][n][d] = 0.;
           }
       }
@@ -235,10 +239,10 @@ namespace ifem
             {
               // x^{n+1} = x^n + dt v (Eq. 13e); held components stay
               Vector<double> u = s.u_start;
-              for (unsigned int n = 0; n < s.node_dofs.size(); ++n)
+              for (unsigned int n = 0; n < s.node_dofs().size(); ++n)
                 for (unsigned int d = 0; d < dim; ++d)
-                  if (!s.fixed[n][d])
-                    u[s.node_dofs[n][d]] += dt * v[i][n][d];
+                  if (!s.fixed()[n][d])
+                    u[s.node_dofs()[n][d]] += dt * v[i][n][d];
               s.solid->set_displacement(u);
             }
           s.solid->set_nodal_velocities(v[i]);

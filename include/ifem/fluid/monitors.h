@@ -179,8 +179,9 @@ namespace ifem
       double
       force_coefficient_scale(const double rho) const
       {
-        return 2. / (rho * reference_velocity * reference_velocity
-                     * reference_area);
+        return 2.
+               / (rho * reference_velocity * reference_velocity
+                  * reference_area);
       }
 
       /** `Force boundary ids`; empty if the force monitor is off. */

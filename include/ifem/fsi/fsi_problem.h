@@ -10,6 +10,7 @@
 
 #include <ifem/base/parameters.h>
 #include <ifem/base/time_stepping.h>
+#include <ifem/coupling/parameters.h>
 #include <ifem/fluid/parameters.h>
 #include <ifem/fsi/parameters.h>
 
@@ -179,9 +180,9 @@ namespace ifem
       {
         /** v^{n+1} of every solid's nodes (node order of each solid). */
         std::vector<std::vector<Tensor<1, dim>>> velocities;
-        unsigned int newton_iterations   = 0;
-        unsigned int linear_iterations   = 0;
-        unsigned int coupling_iterations = 1;
+        unsigned int                             newton_iterations   = 0;
+        unsigned int                             linear_iterations   = 0;
+        unsigned int                             coupling_iterations = 1;
       };
 
       /**
@@ -318,6 +319,7 @@ namespace ifem
       fluid::NavierStokesParameters fluid_params;
       OutputParameters              output;
       FSIParameters                 params;
+      coupling::TransferParameters  coupling_params;
       Tensor<1, dim>                gravity;
       /** The initial finest level of the fluid mesh. */
       unsigned int base_level = 0;

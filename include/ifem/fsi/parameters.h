@@ -83,7 +83,7 @@ namespace ifem
       /** `FSI/Excess convection` (semi-implicit and implicit). */
       bool excess_convection = true;
       /** `FSI/Gravity`, three components (z = 0 in 2d). */
-      std::array<double, 3> gravity = {{0., 0., 0.}};
+      std::array<double, 3> gravity      = {{0., 0., 0.}};
       double                max_velocity = 1e3;
       /** The sub-iterated scheme's controls. */
       double       subiteration_tolerance          = 1e-6;
