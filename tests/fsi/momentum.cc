@@ -35,6 +35,9 @@
 // are checked, and that the moved momentum is not negligible.
 // (e), (f) the same with `Coupling scheme = implicit` (the elastic force
 // inside the fluid's Newton, the excess mass as semi-implicit).
+// (g) a dead load t on the disc's boundary (`Traction boundaries` of the
+// solid, part of f_ext in Eq. 13a): the nodal forces sum to t times the
+// boundary's reference length, so P grows as that force times time.
 #include <ifem/base/statistics.h>
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -137,14 +140,22 @@ end
   run(const std::vector<std::pair<std::string, std::string>> &overrides,
       const Tensor<1, 2>                                     &g,
       const std::string                                      &label,
-      const bool                                              semi = false)
+      const bool                                              semi = false,
+      const Tensor<1, 2> &traction = Tensor<1, 2>())
   {
     const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     ParameterHandler prm;
     auto problem = ifem_tests::make_fsi_problem<2>(prm, text, overrides);
     problem->setup();
-    const double drho      = 2. - 1.;
-    const double V0        = problem->get_solid(0).reference_volume();
+    const double drho = 2. - 1.;
+    const double V0   = problem->get_solid(0).reference_volume();
+    // the reference length of the disc's boundary (straight faces)
+    double perimeter = 0;
+    for (const auto &cell :
+         problem->get_solid(0).get_dof_handler().active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          perimeter += face->measure();
     double       max_error = 0, max_fluid = 0, max_solid = 0, max_conv = 0;
     Tensor<1, 2> convected;
     // semi-implicit: the lumped excess masses m_a
@@ -199,6 +210,7 @@ end
         const Tensor<1, 2> solid_part
           = semi ? problem->solid_excess_momentum(0) : solid_n;
         const Tensor<1, 2> expected = drho * V0 * problem->time() * g
+                                      + perimeter * problem->time() * traction
                                       - convected
                                       + (convection ? Tensor<1, 2>() : moved);
         max_conv  = std::max(max_conv, convected.norm());
@@ -311,6 +323,18 @@ main(int argc, char **argv)
                                  true);
   ifem_tests::check_close("implicit gravity: relative momentum error",
                           settle_impl,
+                          0,
+                          1e-9);
+  Tensor<1, 2> t;
+  t[1]                = -0.5;
+  const double loaded = run({{"disc/Solid/Traction boundaries", "0 : 0; -0.5"},
+                             {"disc/Solid/Initial displacement", "0; 0"}},
+                            Tensor<1, 2>(),
+                            "surface traction",
+                            false,
+                            t);
+  ifem_tests::check_close("surface traction: relative momentum error",
+                          loaded,
                           0,
                           1e-9);
   return ifem_tests::exit_code();
