@@ -69,22 +69,14 @@ namespace ifem
     std::vector<Tensor<1, dim>>
     Solid<dim>::nodal_velocities() const
     {
-      std::vector<Tensor<1, dim>> w(node_points.size());
-      for (unsigned int n = 0; n < w.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          w[n][d] = v[node_dofs[n][d]];
-      return w;
+      return dof_to_nodal(v);
     }
 
     template <int dim>
     std::vector<Tensor<1, dim>>
     Solid<dim>::nodal_accelerations() const
     {
-      std::vector<Tensor<1, dim>> w(node_points.size());
-      for (unsigned int n = 0; n < w.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          w[n][d] = a[node_dofs[n][d]];
-      return w;
+      return dof_to_nodal(a);
     }
 
     template <int dim>
@@ -95,9 +87,7 @@ namespace ifem
         throw InputError("Solid::set_nodal_velocities: "
                          + std::to_string(w.size()) + " velocities for "
                          + std::to_string(node_points.size()) + " nodes");
-      for (unsigned int n = 0; n < w.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          v[node_dofs[n][d]] = w[n][d];
+      v = nodal_to_dof_vector(w);
       // hanging nodes follow their masters, so the FE field stays conforming
       hanging_node_constraints.distribute(v);
     }
@@ -292,10 +282,7 @@ namespace ifem
           for (unsigned int i = 0; i < dofs.size(); ++i)
             f_all[dofs[i]] += f_e[i];
         }
-      f.resize(node_dofs.size());
-      for (unsigned int n = 0; n < node_dofs.size(); ++n)
-        for (unsigned int c = 0; c < dim; ++c)
-          f[n][c] = f_all[node_dofs[n][c]];
+      f = dof_to_nodal(f_all);
       return jmin;
     }
 
@@ -429,6 +416,17 @@ namespace ifem
     }
 
     template <int dim>
+    std::vector<Tensor<1, dim>>
+    Solid<dim>::dof_to_nodal(const Vector<double> &values) const
+    {
+      std::vector<Tensor<1, dim>> w(node_dofs.size());
+      for (unsigned int n = 0; n < node_dofs.size(); ++n)
+        for (unsigned int d = 0; d < dim; ++d)
+          w[n][d] = values[node_dofs[n][d]];
+      return w;
+    }
+
+    template <int dim>
     Tensor<1, dim>
     Solid<dim>::velocity_integral(
       const std::vector<Tensor<1, dim>> &velocities) const
@@ -496,9 +494,8 @@ namespace ifem
     std::vector<Tensor<1, dim>>
     Solid<dim>::surface_load_nodal_forces(const double time) const
     {
-      std::vector<Tensor<1, dim>> f(node_dofs.size());
       if (!has_surface_loads())
-        return f;
+        return std::vector<Tensor<1, dim>>(node_dofs.size());
       // the boundary terms of the residual at load factor 1: cell_rhs is
       // f_ext of the faces there
       FEFaceValues<dim>  fe_face(fe,
@@ -526,10 +523,7 @@ namespace ifem
             for (unsigned int i = 0; i < n_dofs; ++i)
               f_all[dofs[i]] += cell_f[i];
           }
-      for (unsigned int n = 0; n < node_dofs.size(); ++n)
-        for (unsigned int d = 0; d < dim; ++d)
-          f[n][d] = f_all[node_dofs[n][d]];
-      return f;
+      return dof_to_nodal(f_all);
     }
 
 #define IFEM_SOLID_INSTANTIATE(dim)                                           \

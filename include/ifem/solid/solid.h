@@ -424,6 +424,11 @@ namespace ifem
       void
       setup_nodes();
 
+      /** The node values (node order) of a DoF vector; the inverse of
+          nodal_to_dof_vector(). */
+      std::vector<Tensor<1, dim>>
+      dof_to_nodal(const Vector<double> &values) const;
+
       /** clamped_components() from the Dirichlet boundaries. */
       void
       find_clamped_components();
