@@ -4,7 +4,10 @@
 ## printed output (or RESULT file) is also compared by numdiff.
 ##
 ## ifem_add_test(NAME n SOURCE s.cc COMPONENTS c... [MPI np] [LABELS l...]
-##               [ARGS a...] [NUMDIFF_REL r] [NUMDIFF_ABS a] [TIMEOUT t])
+##               [ARGS a...] [NUMDIFF_REL r] [NUMDIFF_ABS a] [TIMEOUT t]
+##               [PROGRAM p])
+## PROGRAM names the executable (test_p) when several tests run the same
+## program with different arguments (default: test_n).
 ## ifem_add_prm_test(NAME n PRM p.prm [MPI np] [LABELS l...] [ARGS a...]
 ##               [RESULT file] [EXPECTED file] [NUMDIFF_REL r] [NUMDIFF_ABS a]
 ##               [EXPECT_FAILURE regex] [TIMEOUT t])
@@ -65,10 +68,13 @@ endfunction()
 
 function(ifem_add_test)
   _ifem_reject_semicolons(ifem_add_test ${ARGC})
-  cmake_parse_arguments(T "" "NAME;SOURCE;MPI;NUMDIFF_REL;NUMDIFF_ABS;TIMEOUT" "COMPONENTS;LABELS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;SOURCE;MPI;NUMDIFF_REL;NUMDIFF_ABS;TIMEOUT;PROGRAM" "COMPONENTS;LABELS;ARGS" ${ARGN})
   get_filename_component(_src ${T_SOURCE} ABSOLUTE)
   get_filename_component(_srcdir ${_src} DIRECTORY)
   set(_exe test_${T_NAME})
+  if(T_PROGRAM)
+    set(_exe test_${T_PROGRAM})
+  endif()
   if(NOT TARGET ${_exe})
     ifem_component_objects(_objs ${T_COMPONENTS})
     add_executable(${_exe} ${_src} ${_objs})

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -49,10 +51,34 @@ namespace ifem_tests
     return ok;
   }
 
+  /** @p x, or 0 if |x| <= @p zero: a value that is zero up to round-off,
+      printed into a stored output as 0 rather than as its round-off. */
+  inline double
+  zero_roundoff(const double x, const double zero)
+  {
+    return std::abs(x) <= zero ? 0. : x;
+  }
+
+  /** The numbers of one comma-separated line; an empty field is
+      @p empty. */
+  inline std::vector<double>
+  csv_numbers(const std::string &line,
+              const double empty = std::numeric_limits<double>::quiet_NaN())
+  {
+    std::vector<double> values;
+    std::istringstream  fields(line);
+    std::string         field;
+    while (std::getline(fields, field, ','))
+      values.push_back(field.empty() ? empty : std::stod(field));
+    return values;
+  }
+
   /** The columns of a csv file with a header row (statistics.csv, a line
-      probe), by name; a missing file is a failed check. */
+      probe), by name; an empty field is @p empty; a missing file is a
+      failed check. */
   inline std::map<std::string, std::vector<double>>
-  read_csv(const std::string &filename)
+  read_csv(const std::string &filename,
+           const double       empty = std::numeric_limits<double>::quiet_NaN())
   {
     std::ifstream in(filename);
     check("can read " + filename, static_cast<bool>(in));
@@ -64,7 +90,8 @@ namespace ifem_tests
       {
         const auto fields = dealii::Utilities::split_string_list(line, ',');
         for (unsigned int i = 0; i < names.size() && i < fields.size(); ++i)
-          columns[names[i]].push_back(std::stod(fields[i]));
+          columns[names[i]].push_back(fields[i].empty() ? empty
+                                                        : std::stod(fields[i]));
       }
     return columns;
   }

@@ -178,8 +178,11 @@ namespace
               {
                 std::cout << "  v(" << i << ") =";
                 for (unsigned int d = 0; d < dim; ++d)
-                  std::cout << " " << values[i][d];
-                std::cout << "  grad v(" << i << ")_00 = " << gradients[i][0][0]
+                  std::cout << " "
+                            << ifem_tests::zero_roundoff(values[i][d], 1e-13);
+                std::cout << "  grad v(" << i << ")_00 = "
+                          << ifem_tests::zero_roundoff(gradients[i][0][0],
+                                                       1e-13)
                           << "\n";
               }
           }

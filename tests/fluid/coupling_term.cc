@@ -26,6 +26,7 @@
 #include <random>
 
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 using namespace ifem::fluid;
@@ -148,36 +149,20 @@ namespace
   make_parameters()
   {
     NavierStokesParameters params;
-    params.density                 = 1.;
-    params.viscosity               = 0.05;
-    params.mesh.grid_generator     = "hyper_cube";
-    params.mesh.grid_arguments     = "0 : 1 : true";
-    params.mesh.global_refinements = dim == 2 ? 2 : 1;
-    ifem::MeshParameters::Box box;
-    box.lower                          = std::vector<double>(dim, 0.);
-    box.upper                          = std::vector<double>(dim, 0.3);
-    box.levels                         = 1;
-    params.mesh.local_refinement_boxes = {box};
-    BoundaryCondition wall;
-    wall.type = BoundaryCondition::Type::noslip;
-    wall.ids  = {0};
-    wall.name = "wall/";
-    BoundaryCondition inflow;
-    inflow.type = BoundaryCondition::Type::dirichlet;
-    inflow.ids  = {2};
-    inflow.vector_function
-      = dim == 2 ? "0.5*sin(3*x); x*(1-x)" : "0.5*sin(3*x); x*(1-x); z*x";
-    inflow.name = "inflow/";
-    BoundaryCondition outflow;
-    outflow.type               = BoundaryCondition::Type::pressure;
-    outflow.ids                = {1};
-    outflow.pressure_function  = "0.1*y";
-    outflow.name               = "outflow/";
-    params.boundary_conditions = {wall, inflow, outflow};
-    params.body_force          = dim == 2 ? "x; y*y" : "x; y*y; z";
-    params.tau_derivative      = NavierStokesParameters::TauDerivative::full;
-    params.linear_solver       = NavierStokesParameters::LinearSolver::direct;
-    params.newton_tolerance    = 1e-11;
+    params.density   = 1.;
+    params.viscosity = 0.05;
+    ifem_tests::set_unit_box_mesh<dim>(params.mesh,
+                                       dim == 2 ? 2 : 1,
+                                       0.3,
+                                       true);
+    params.boundary_conditions
+      = ifem_tests::wall_inflow_outflow(dim == 2 ? "0.5*sin(3*x); x*(1-x)"
+                                                 : "0.5*sin(3*x); x*(1-x); z*x",
+                                        "0.1*y");
+    params.body_force       = dim == 2 ? "x; y*y" : "x; y*y; z";
+    params.tau_derivative   = NavierStokesParameters::TauDerivative::full;
+    params.linear_solver    = NavierStokesParameters::LinearSolver::direct;
+    params.newton_tolerance = 1e-11;
     return params;
   }
 

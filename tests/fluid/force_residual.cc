@@ -15,6 +15,7 @@
 #include <iostream>
 
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 using namespace ifem::fluid;
@@ -27,23 +28,15 @@ namespace
   make_parameters(const bool force_in_residual, const bool as_body_force)
   {
     NavierStokesParameters params;
-    params.density                 = 1.;
-    params.viscosity               = 0.01;
-    params.mesh.grid_generator     = "hyper_cube";
-    params.mesh.grid_arguments     = "0 : 1 : false";
-    params.mesh.global_refinements = 3;
-    ifem::MeshParameters::Box box;
-    box.lower                          = {0., 0.};
-    box.upper                          = {0.4, 0.4};
-    box.levels                         = 1;
-    params.mesh.local_refinement_boxes = {box};
-    BoundaryCondition wall;
-    wall.type                  = BoundaryCondition::Type::noslip;
-    wall.ids                   = {0};
-    wall.name                  = "wall/";
-    params.boundary_conditions = {wall};
-    params.pressure_point      = {1., 1.};
-    params.pressure_value      = "2*x - 3*y";
+    params.density   = 1.;
+    params.viscosity = 0.01;
+    ifem_tests::set_unit_box_mesh<2>(params.mesh, 3, 0.4, false);
+    params.boundary_conditions
+      = {ifem_tests::make_boundary_condition(BoundaryCondition::Type::noslip,
+                                             {0},
+                                             "wall/")};
+    params.pressure_point = {1., 1.};
+    params.pressure_value = "2*x - 3*y";
     if (as_body_force)
       params.body_force = "2; -3";
     params.force_in_residual = force_in_residual;

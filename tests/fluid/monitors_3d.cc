@@ -210,11 +210,7 @@ main(int argc, char **argv)
               while (std::getline(in, line))
                 {
                   out << line << "\n";
-                  std::istringstream  ls(line);
-                  std::vector<double> v;
-                  std::string         f;
-                  while (std::getline(ls, f, ','))
-                    v.push_back(std::stod(f));
+                  const std::vector<double> v = ifem_tests::csv_numbers(line);
                   if (!ifem_tests::check("7 columns", v.size() == 7))
                     break;
                   const double y = rows / 5.;

@@ -306,11 +306,7 @@ main(int argc, char **argv)
               while (std::getline(in, line))
                 {
                   out << line << "\n";
-                  std::istringstream  ls(line);
-                  std::vector<double> v;
-                  std::string         field;
-                  while (std::getline(ls, field, ','))
-                    v.push_back(std::stod(field));
+                  const std::vector<double> v = ifem_tests::csv_numbers(line);
                   if (!ifem_tests::check("5 columns", v.size() == 5))
                     break;
                   const double y = rows / 10.;

@@ -26,16 +26,26 @@ ifem_add_prm_test(NAME fsi_bad_coupling_scheme
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "FSI/Coupling scheme=fully-implicit"
   EXPECT_FAILURE "Coupling scheme")
-# Stability edges (doc/fsi.md, stability map; 16x16 fluid, T = 0.5):
-# the explicit step at the edge of its range stays bounded (rho_s = rho_f,
-# shear modulus 10, dt 0.01: no solid node faster than 2 = twice the lid) ...
+# Stability edges (doc/fsi_scenes.md, stability map; 16x16 fluid, T = 0.5).
+# "Bounded" is checked by tests/fsi/run_checks.cc from statistics.csv: the
+# run reaches its End time (the driver stops a run in which a solid node
+# gets faster than FSI/Maximum velocity = 2, twice the lid), the disc's rms
+# speed sqrt(2 KE / (rho_s V)) stays below the lid's 1 and |dV/V| below
+# 1e-2 at every step, and the disc's centroid moves by at least half of
+# what the run gives (a run in which nothing moves fails).
 set(_coarse --set "Mesh/Global refinements=4" --set "disc/Mesh/Global refinements=2"
   --set "Time stepping/End time=0.5" --set "Output/Write fields=false"
   --set "FSI/Maximum velocity=2")
-ifem_add_prm_test(NAME fsi_explicit_edge
-  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
-  ARGS ${_coarse} --set "disc/Solid/Shear modulus=10"
-    --set "Time stepping/Time step=0.01")
+set(_bounded --speed disc=1 --below disc_volume_change=1e-2)
+# The explicit step at the edge of its range (rho_s = rho_f, shear modulus
+# 10, dt 0.01) stays bounded (rms speed <= 0.48, |dV/V| <= 4.4e-3, moved
+# 0.030) ...
+ifem_add_test(NAME fsi_explicit_edge SOURCE run_checks.cc COMPONENTS fsi
+  PROGRAM fsi_run_checks
+  ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+    ${_coarse} --set "disc/Solid/Shear modulus=10"
+    --set "Time stepping/Time step=0.01" --end 0.5 ${_bounded}
+    --moved disc=0.015)
 # ... and past it (rho_s = 10 rho_f: the added-mass instability) it stops
 # with a message that names the step and the variant to try.
 ifem_add_prm_test(NAME fsi_explicit_past_edge
@@ -45,23 +55,31 @@ ifem_add_prm_test(NAME fsi_explicit_past_edge
   EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = explicit.*Try FSI/Coupling scheme = subiterated")
 # The sub-iterated coupling where the explicit step fails at once
 # (rho_s = 100 rho_f; the explicit step stops in its second step): it stays
-# bounded, at the cost of ~40-70 Aitken iterations per step.
-ifem_add_prm_test(NAME fsi_subiterated_edge
-  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
-  ARGS ${_coarse} --set "disc/Solid/Density=100"
+# bounded (rms speed <= 0.0038, |dV/V| <= 2e-6, moved 1.6e-4: the dense
+# disc hardly starts in 0.1), at the cost of ~40-70 Aitken iterations per
+# step.
+ifem_add_test(NAME fsi_subiterated_edge SOURCE run_checks.cc COMPONENTS fsi
+  PROGRAM fsi_run_checks
+  ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+    ${_coarse} --set "disc/Solid/Density=100"
     --set "Time stepping/Time step=0.01" --set "Time stepping/End time=0.1"
     --set "FSI/Coupling scheme=subiterated" --set "FSI/Max sub-iterations=200"
-    --set "FSI/Sub-iteration absolute tolerance=1e-6")
+    --set "FSI/Sub-iteration absolute tolerance=1e-6"
+    --end 0.1 ${_bounded} --moved disc=8e-5)
 # The semi-implicit coupling (the solid's excess mass in the fluid's mass
 # term) where the explicit step fails at once: rho_s = 10 rho_f and
 # rho_s = 100 rho_f, dt 0.01, to T = 0.5, one fluid solve per step: bounded
-# (no node faster than 2 = twice the lid).
+# (rms speed <= 0.040 and 0.0095, |dV/V| <= 6e-5, moved 0.011 and 0.0022).
+set(_moved_10 5e-3)
+set(_moved_100 1e-3)
 foreach(_rho 10 100)
-  ifem_add_prm_test(NAME fsi_semi_implicit_edge_rho${_rho}
-    PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
-    ARGS ${_coarse} --set "disc/Solid/Density=${_rho}"
+  ifem_add_test(NAME fsi_semi_implicit_edge_rho${_rho} SOURCE run_checks.cc
+    COMPONENTS fsi PROGRAM fsi_run_checks
+    ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+      ${_coarse} --set "disc/Solid/Density=${_rho}"
       --set "Time stepping/Time step=0.01"
-      --set "FSI/Coupling scheme=semi-implicit")
+      --set "FSI/Coupling scheme=semi-implicit" --end 0.5 ${_bounded}
+      --moved disc=${_moved_${_rho}})
 endforeach()
 # FSI/Force solids must name solids of FSI/Solids.
 ifem_add_prm_test(NAME fsi_bad_force_solids
@@ -96,12 +114,14 @@ ifem_add_test(NAME fsi_turek_hron_mesh SOURCE turek_hron_mesh.cc
 # The implicit coupling where the explicit step fails (the stability map in
 # doc/fsi_scenes.md): a stiff disc (shear modulus 1e4, 1000 times the
 # explicit edge; rho_s = 10 rho_f) at dt 0.01 to T = 0.5 stays bounded
-# (no node faster than 2 = twice the lid) ...
-ifem_add_prm_test(NAME fsi_implicit_stiff
-  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
-  ARGS ${_coarse} --set "disc/Solid/Shear modulus=1e4"
+# (rms speed <= 0.051, |dV/V| <= 2e-8, moved 0.016) ...
+ifem_add_test(NAME fsi_implicit_stiff SOURCE run_checks.cc COMPONENTS fsi
+  PROGRAM fsi_run_checks
+  ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+    ${_coarse} --set "disc/Solid/Shear modulus=1e4"
     --set "disc/Solid/Density=10" --set "Time stepping/Time step=0.01"
-    --set "FSI/Coupling scheme=implicit")
+    --set "FSI/Coupling scheme=implicit" --end 0.5 ${_bounded}
+    --moved disc=8e-3)
 # ... where explicit and semi-implicit stop in their third step.
 foreach(_scheme explicit semi-implicit)
   ifem_add_prm_test(NAME fsi_${_scheme}_stiff_fails
@@ -123,7 +143,7 @@ endforeach()
 # benchmark run below. A ';' cannot be passed through the test harness, so
 # session 3's two boxes cannot be written here.)
 ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
-  COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
+  COMPONENTS fsi PROGRAM fsi_run_checks ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     --set "Mesh/Global refinements=1"
     --set "Mesh/Local refinement boxes=0.1, 0.1 : 0.7, 0.3 : 2"
     --set "flag/Mesh/Grid arguments=35, 2 : 0.25, 0.19 : 0.6, 0.21 : true"
@@ -140,22 +160,23 @@ foreach(_np 1 2)
     COMPONENTS fsi MPI ${_np} ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     NUMDIFF_REL 1e-5)
 endforeach()
-# The full-accuracy run (label benchmark; the targets of issue 5: A_uy
-# within 5 %, drag within 2 %) on the .prm as shipped (h 0.0016 at flag
-# and cylinder, 140 x 8 flag, dt 0.04, T = 5; 938 s loaded): it passes,
-# drag +1.85 %, A_uy +0.22 % (doc/fsi_scenes.md section 4).
+# The full-accuracy run (label benchmark) on the .prm as shipped (h 0.0016
+# at flag and cylinder, 140 x 8 flag, dt 0.04, T = 5; 938 s loaded): A_uy
+# within 5 % and drag within 2 % of the published values, steady (it gives
+# drag +1.85 %, A_uy +0.22 %, doc/fsi_scenes.md section 4).
 ifem_add_test(NAME fsi_turek_hron_fsi1 SOURCE run_checks.cc
-  COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
+  COMPONENTS fsi PROGRAM fsi_run_checks ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     --set "Output/Write fields=false" --set "Output/Output directory=fsi1"
     --check drag=14.295:0.286 --check A_uy=0.8209e-3:0.041e-3
     --steady drag:0.005
   LABELS benchmark TIMEOUT 7200)
-# Turek-Hron FSI2 (prm/turek_hron_fsi2.prm, rho_s = 10 rho_f, periodic):
-# issue 5's targets, A_uy amplitude within 10 % and frequency within 5 % of
-# 80.6e-3 and 2.0 Hz, over the last fifth of the run (t in [6.4, 8]; ~1.8 h;
-# session 8: +4.0 % and -3.3 %).
+# Turek-Hron FSI2 (prm/turek_hron_fsi2.prm, rho_s = 10 rho_f, periodic;
+# label benchmark, ~1.8 h): the A_uy amplitude within 10 % and its
+# frequency within 5 % of the published 80.6e-3 and 2.0 Hz over the last
+# fifth of the run (t in [6.4, 8]; it gives +4.0 % and -3.3 %,
+# doc/fsi_scenes.md section 5).
 ifem_add_test(NAME fsi_turek_hron_fsi2 SOURCE run_checks.cc
-  COMPONENTS fsi ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi2.prm
+  COMPONENTS fsi PROGRAM fsi_run_checks ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi2.prm
     --set "Output/Write fields=false" --set "Output/Output directory=fsi2"
     --periodic A_uy=80.6e-3:0.1:2.0:0.05
   LABELS benchmark TIMEOUT 14400)
@@ -174,7 +195,8 @@ set(_flag ${_flag_prm} --solid flag --released 0.9)
 # rho_s = rho_f, FSI1) at dt 1e-4 (the elastic-wave limit h_s / c_p =
 # 0.005 / 55 = 9e-5), 50 steps: bounded ...
 ifem_add_test(NAME stability_flag_explicit_edge SOURCE stability_bounded.cc
-  COMPONENTS fsi ARGS ${_flag} --set "FSI/Coupling scheme=explicit"
+  COMPONENTS fsi PROGRAM fsi_stability_bounded
+  ARGS ${_flag} --set "FSI/Coupling scheme=explicit"
     --set "flag/Solid/Density=1" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=5e-3"
     --set "Output/Output directory=stability_flag_explicit_edge")
@@ -194,7 +216,7 @@ ifem_add_prm_test(NAME stability_flag_explicit_added_mass
 # semi-implicit where the explicit step fails by added mass: FSI2's flag
 # (rho_s = 10 rho_f, G = 500) at dt 1e-4, 50 steps: bounded
 ifem_add_test(NAME stability_flag_semi_implicit_edge
-  SOURCE stability_bounded.cc COMPONENTS fsi
+  SOURCE stability_bounded.cc COMPONENTS fsi PROGRAM fsi_stability_bounded
   ARGS ${_flag} --set "FSI/Coupling scheme=semi-implicit"
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=5e-3"
@@ -203,7 +225,7 @@ ifem_add_test(NAME stability_flag_semi_implicit_edge
 # dt 1e-4 (3.5 h_s / c_p: explicit and semi-implicit stop in step 5),
 # 7 steps (~30 Aitken iterations each): bounded
 ifem_add_test(NAME stability_flag_subiterated_edge
-  SOURCE stability_bounded.cc COMPONENTS fsi
+  SOURCE stability_bounded.cc COMPONENTS fsi PROGRAM fsi_stability_bounded
   ARGS ${_flag} --set "FSI/Coupling scheme=subiterated"
     --set "flag/Solid/Density=1" --set "flag/Solid/Shear modulus=5000"
     --set "Time stepping/Time step=1e-4" --set "Time stepping/End time=7e-4"
@@ -211,7 +233,8 @@ ifem_add_test(NAME stability_flag_subiterated_edge
 # implicit: FSI2's flag (rho_s = 10 rho_f, G = 500) at dt 1e-2, 100 times
 # the others' limit, 20 steps: bounded, and the flag releases its energy
 ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
-  COMPONENTS fsi ARGS ${_flag} --set "FSI/Coupling scheme=implicit"
+  COMPONENTS fsi PROGRAM fsi_stability_bounded
+  ARGS ${_flag} --set "FSI/Coupling scheme=implicit"
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-2" --set "Time stepping/End time=0.2"
     --set "Output/Output directory=stability_flag_implicit")

@@ -105,15 +105,18 @@ namespace ifem_tests
   }
 
   /**
-   * Runs the 2d FSI .prm file @p filename with @p overrides (with the
+   * Runs the FSI .prm file @p filename (2d or 3d, by its Dimension, as
+   * build/ifem reads it) with @p overrides (with the
    * driver's console lines if not @p quiet) and returns its statistics.csv
    * columns on rank 0 (empty on the other ranks). A run that throws is a
-   * failed check, with what it threw on std::cerr.
+   * failed check, with what it threw on std::cerr. With @p parameters, the
+   * run's parameters are kept there (for entries the caller reads back).
    */
   inline std::map<std::string, std::vector<double>>
-  run_prm_file(const std::string &filename,
-               const Overrides   &overrides,
-               const bool         quiet)
+  run_prm_file(const std::string        &filename,
+               const Overrides          &overrides,
+               const bool                quiet,
+               dealii::ParameterHandler *parameters = nullptr)
   {
     std::ifstream      in(filename);
     std::ostringstream text;
@@ -121,9 +124,21 @@ namespace ifem_tests
     std::string directory;
     try
       {
-        dealii::ParameterHandler prm;
-        if (quiet)
+        dealii::ParameterHandler top;
+        ifem::declare_top_level_parameters(top);
+        top.parse_input_from_string(text.str(), "", true);
+        for (const auto &[path, value] : overrides)
+          if (path == "Dimension")
+            ifem::set_parameter(top, path, value);
+        const bool                three = top.get_integer("Dimension") == 3;
+        dealii::ParameterHandler  own;
+        dealii::ParameterHandler &prm = parameters ? *parameters : own;
+        if (quiet && three)
+          run_quietly<3>(prm, text.str(), overrides);
+        else if (quiet)
           run_quietly<2>(prm, text.str(), overrides);
+        else if (three)
+          make_fsi_problem<3>(prm, text.str(), overrides)->run();
         else
           make_fsi_problem<2>(prm, text.str(), overrides)->run();
         prm.enter_subsection("Output");

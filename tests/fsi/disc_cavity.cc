@@ -5,7 +5,9 @@
 // area is kept to 1 %, the spread force equals the solid force (the disc is
 // far from the walls, so nothing is dropped on Dirichlet DoFs), the power
 // the solid puts into the fluid is the same both ways (spreading is the
-// transpose of interpolation), and the disc has started to move.
+// transpose of interpolation), the net force on the fluid is zero (a free
+// elastic body's internal forces sum to zero: printed as 0 if below
+// 1e-12), and the disc has started to move.
 #include <ifem/base/parameters.h>
 #include <ifem/base/statistics.h>
 #include <ifem/fsi/fsi_problem.h>
@@ -57,17 +59,15 @@ main(int argc, char **argv)
                           st.last_value("disc_power_mismatch"),
                           0,
                           1e-10 * (1 + std::abs(st.last_value("disc_power"))));
-  ifem_tests::print_last_values(st,
-                                {"time",
-                                 "disc_x",
-                                 "disc_y",
-                                 "disc_vx",
-                                 "disc_vy",
-                                 "disc_volume",
-                                 "disc_force_x",
-                                 "disc_force_y",
-                                 "disc_strain_energy",
-                                 "P_ux",
-                                 "P_uy"});
+  ifem_tests::check_close("net force", f, 0, 1e-12);
+  ifem_tests::print_last_values(
+    st,
+    {"time", "disc_x", "disc_y", "disc_vx", "disc_vy", "disc_volume"});
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    for (const std::string c : {"disc_force_x", "disc_force_y"})
+      std::cout << c << " = "
+                << ifem_tests::zero_roundoff(st.last_value(c), 1e-12)
+                << std::endl;
+  ifem_tests::print_last_values(st, {"disc_strain_energy", "P_ux", "P_uy"});
   return ifem_tests::exit_code();
 }

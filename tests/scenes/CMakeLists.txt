@@ -2,24 +2,59 @@
 ## prm/turek_hron_fsi*.prm); doc/fsi_scenes.md has the full runs.
 
 # Settling disc: the body-fitted reference in the disc's frame (level 3,
-# ~5 s) is within 1 % of Faxen's wall-corrected Stokes drag ...
+# ~5 s) is within 1 % of Faxen's wall-corrected Stokes drag, and gives its
+# own D/U = 21.874 mu (-0.41 %) to 1e-3; levels 2, 4, 5 (label benchmark,
+# doc/fsi_scenes.md): 21.522, 21.947, 21.961 ...
 ifem_add_test(NAME scenes_settling_frame SOURCE settling_disc.cc
   COMPONENTS fsi
-  ARGS frame ${CMAKE_SOURCE_DIR}/prm/settling_disc_frame.prm 0.01)
+  ARGS frame ${CMAKE_SOURCE_DIR}/prm/settling_disc_frame.prm 0.01
+    --expect-drag 21.874:1e-3)
+foreach(_level_drag 2:21.522:0.03 4:21.947:0.01 5:21.961:0.01)
+  string(REPLACE ":" ";" _l ${_level_drag})
+  list(GET _l 0 _level)
+  list(GET _l 1 _drag)
+  list(GET _l 2 _faxen)
+  ifem_add_test(NAME scenes_settling_frame_level${_level} SOURCE settling_disc.cc
+    COMPONENTS fsi PROGRAM scenes_settling_frame LABELS benchmark TIMEOUT 3600
+    ARGS frame ${CMAKE_SOURCE_DIR}/prm/settling_disc_frame.prm ${_faxen}
+      --set "Mesh/Global refinements=${_level}" --expect-drag ${_drag}:1e-3)
+endforeach()
 # ... and the IFEM disc, on a coarse mesh (8 fluid cells per diameter,
-# dt 0.005, to t = 0.2), settles at Faxen's terminal velocity within 25 %
-# (it is 18 % slow there: the kernel's smearing widens the disc; 10 % with
-# 16 cells per diameter, doc/fsi_scenes.md) ...
+# dt 0.005, to t = 0.2). Its settling velocity U(0.2) is this set-up's own
+# value 7.312e-3 within 1 %; what that value rests on: it is 18 % below
+# Faxen's terminal velocity (checked: within 20 %; the kernel's smearing
+# widens the disc, the error halves with h, doc/fsi_scenes.md), terminal
+# (changed by < 3 % over the last 20 % of the run), area kept to 1e-3; a
+# disc at rest or one that falls freely fails ...
 ifem_add_test(NAME scenes_settling_disc SOURCE settling_disc.cc
   COMPONENTS fsi
-  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.25
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.20
     --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 1"
     --set "disc/Mesh/Global refinements=2"
-    --set "Time stepping/Time step=0.005")
-# ... and within 12 % with 16 cells per diameter (the scene's mesh).
+    --set "Time stepping/Time step=0.005" --expect 0.2=7.312e-3:0.01)
+# ... and the table of doc/fsi_scenes.md (label benchmark, dt 0.002): 8
+# cells per diameter, U(0.1) = 7.685e-3, U(0.2) = 7.313e-3 (-18.2 % from
+# Faxen) ...
+ifem_add_test(NAME scenes_settling_disc_8 SOURCE settling_disc.cc
+  COMPONENTS fsi PROGRAM scenes_settling_disc LABELS benchmark TIMEOUT 1800
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.20
+    --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 1"
+    --set "disc/Mesh/Global refinements=2"
+    --expect 0.1=7.685e-3:0.01 --expect 0.2=7.313e-3:0.01)
+# ... 16 (the scene's mesh): U(0.1) = 8.225e-3, U(0.2) = 8.051e-3 (-9.9 %) ...
 ifem_add_test(NAME scenes_settling_disc_fine SOURCE settling_disc.cc
-  COMPONENTS fsi LABELS benchmark
-  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.12)
+  COMPONENTS fsi PROGRAM scenes_settling_disc LABELS benchmark TIMEOUT 3600
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.11
+    --expect 0.1=8.225e-3:0.01 --expect 0.2=8.051e-3:0.01)
+# ... and 32, to t = 0.1: U(0.1) = 8.555e-3 (-4.3 %; still settling from
+# the overshoot, so the terminal band is 5 % here).
+ifem_add_test(NAME scenes_settling_disc_32 SOURCE settling_disc.cc
+  COMPONENTS fsi PROGRAM scenes_settling_disc LABELS benchmark TIMEOUT 7200
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.06
+    --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 3"
+    --set "disc/Mesh/Global refinements=4"
+    --set "Time stepping/End time=0.1"
+    --expect 0.1=8.555e-3:0.01 --terminal 0.05)
 
 # The pulsatile valve, 2d, the scene's mesh, the first 0.2 s: bounded, bends
 # downstream; 1 and 2 ranks compare with the same stored output.
@@ -31,9 +66,9 @@ endforeach()
 
 # The disc in the cavity: its area change is the boundary flux of its nodal
 # velocity, split into the fluid's divergence and the kernel's interpolation
-# error (the diagnosis of issue 5's area target, doc/fsi.md). Here the
-# identity on the coarse regression set-up (32x32, 20 steps of 0.05); the
-# full turn is `disc_area_budget prm/disc_in_cavity.prm` by hand.
+# error (where the area goes, doc/fsi.md). Here the identity on the coarse
+# regression set-up (32x32, 20 steps of 0.05); the full turn is
+# `disc_area_budget prm/disc_in_cavity.prm` by hand (doc/reproduce.md).
 ifem_add_test(NAME scenes_disc_area_budget SOURCE disc_area_budget.cc
   COMPONENTS fsi
   ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm --every 5
@@ -41,3 +76,84 @@ ifem_add_test(NAME scenes_disc_area_budget SOURCE disc_area_budget.cc
     --set "Time stepping/Time step=0.05" --set "Time stepping/End time=1"
     --set "Output/Output directory=output-budget"
     --set "Output/Write fields=false")
+
+# The pulsatile valve, the whole scene (label benchmark; doc/fsi_scenes.md,
+# section 2; tests/fsi/run_checks.cc): 2d, 2000 steps to t = 2: tip ux
+# peaks at 15.4 mm at t = 0.62, in the second cycle at 12.5 mm at t = 1.7,
+# the area within 0.68 % ...
+set(_checks ${CMAKE_SOURCE_DIR}/tests/fsi/run_checks.cc)
+ifem_add_test(NAME scenes_valve_pulsatile SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile.prm
+    --set "Output/Write fields=false" --end 2
+    --max tip_ux=15.4e-3:0.2e-3:0:1 --time-of-max tip_ux=0.62:0.01:0:1
+    --max tip_ux=12.5e-3:0.2e-3:1:2 --time-of-max tip_ux=1.7:0.02:1:2
+    --max-abs sheet_volume_change=6.8e-3:0.2e-3)
+# ... the mesh check, fluid level 4 to t = 1: first peak 14.7 mm at t =
+# 0.57, tip ux -2.6 mm at t = 1, the area within 0.62 % ...
+ifem_add_test(NAME scenes_valve_pulsatile_level4 SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile.prm
+    --set "Mesh/Global refinements=4" --set "Time stepping/End time=1"
+    --set "Output/Write fields=false"
+    --set "Output/Output directory=output-valve-level4" --end 1
+    --max tip_ux=14.7e-3:0.2e-3:0:1 --time-of-max tip_ux=0.57:0.01:0:1
+    --check tip_ux=-2.6e-3:0.2e-3 --max-abs sheet_volume_change=6.2e-3:0.2e-3)
+# ... the implicit coupling with nu_s = 0.45 (section 3): tip ux max
+# 14.3 mm at t = 0.6, the area within 0.17 %; with a rubber (G = 0.69 MPa):
+# 0.139 mm at t = 0.5, the area within 4e-6 ...
+set(_implicit --set "FSI/Coupling scheme=implicit"
+  --set "sheet/Solid/Poisson ratio=0.45" --set "Time stepping/End time=1"
+  --set "Output/Write fields=false" --end 1)
+ifem_add_test(NAME scenes_valve_pulsatile_implicit SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile.prm ${_implicit}
+    --set "Output/Output directory=output-valve-implicit"
+    --max tip_ux=14.3e-3:0.2e-3:0:1 --time-of-max tip_ux=0.6:0.01:0:1
+    --max-abs sheet_volume_change=1.7e-3:0.1e-3)
+ifem_add_test(NAME scenes_valve_pulsatile_rubber SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile.prm ${_implicit}
+    --set "sheet/Solid/Shear modulus=0.69e6"
+    --set "Output/Output directory=output-valve-rubber"
+    --max tip_ux=0.139e-3:0.004e-3:0:1 --time-of-max tip_ux=0.5:0.01:0:1
+    --below sheet_volume_change=4e-6)
+# ... and 3d (prm/valve_pulsatile_3d.prm, 300 steps to t = 0.6): tip ux
+# 14.3 mm at t = 0.5 and 15.2 mm at t = 0.6 (uy -6.2 mm), the area within
+# 0.34 %.
+ifem_add_test(NAME scenes_valve_pulsatile_3d SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 7200
+  ARGS ${CMAKE_SOURCE_DIR}/prm/valve_pulsatile_3d.prm
+    --set "Output/Write fields=false" --end 0.6
+    --max tip_ux=14.3e-3:0.2e-3:0.499:0.501 --check tip_ux=15.2e-3:0.2e-3
+    --check tip_uy=-6.2e-3:0.2e-3 --max-abs sheet_volume_change=3.4e-3:0.2e-3)
+
+# The disc in the cavity over one turn (label benchmark; doc/fsi.md, "Area
+# and path over one turn"): the centroid's first full turn about the
+# primary vortex centre (0.6172, 0.7344) at t = 6.76, 7.10, 7.22 and max
+# |dV/V| over it 1.32e-2, 7.21e-3, 3.37e-3 at 16x16 (dt 0.02, disc 80
+# cells), 32x32 (dt 0.01, 320 cells) and with the .prm as shipped (64x64,
+# dt 0.005, 1280 cells; README's 0.34 %).
+set(_disc ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  --set "Output/Write fields=false")
+ifem_add_test(NAME scenes_disc_turn_16 SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${_disc} --set "Mesh/Global refinements=4"
+    --set "disc/Mesh/Global refinements=2" --set "Time stepping/Time step=0.02"
+    --set "Time stepping/End time=7.4"
+    --set "Output/Output directory=output-disc-turn-16" --end 7.4
+    --turn disc=0.6172:0.7344:6.76:0.03
+    --max-abs disc_volume_change=1.32e-2:0.03e-2:0:6.76)
+ifem_add_test(NAME scenes_disc_turn_32 SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 3600
+  ARGS ${_disc} --set "Mesh/Global refinements=5"
+    --set "disc/Mesh/Global refinements=3" --set "Time stepping/Time step=0.01"
+    --set "Time stepping/End time=7.4"
+    --set "Output/Output directory=output-disc-turn-32" --end 7.4
+    --turn disc=0.6172:0.7344:7.10:0.02
+    --max-abs disc_volume_change=7.21e-3:0.15e-3:0:7.10)
+ifem_add_test(NAME scenes_disc_turn SOURCE ${_checks}
+  COMPONENTS fsi PROGRAM fsi_run_checks LABELS benchmark TIMEOUT 7200
+  ARGS ${_disc} --end 7.5
+    --turn disc=0.6172:0.7344:7.22:0.02
+    --max-abs disc_volume_change=3.37e-3:0.07e-3:0:7.22)

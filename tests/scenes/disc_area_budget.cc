@@ -1,7 +1,8 @@
-// Where the disc in the cavity gains or loses area (issue 5: the area must
-// change by less than 1 % over one turn). For a Q1 solid in 2d the area is
-// the area of the boundary polygon, quadratic in the node positions, so the
-// change over one position update x^{n+1} = x^n + dt v is exactly
+// Where the disc in the cavity gains or loses area (the scene's target:
+// the area changes by less than 1 % over one turn). For a Q1 solid in 2d
+// the area is the area of the boundary polygon, quadratic in the node
+// positions, so the change over one position update x^{n+1} = x^n + dt v
+// is exactly
 //   A^{n+1} - A^n = dt sum_{boundary segments} L n . (v_a + v_b) / 2
 // with the segment's length L and outward normal n taken at the midpoint
 // configuration x^{n+1/2} = x^n + dt v / 2: the flux of the solid's nodal

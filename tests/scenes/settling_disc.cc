@@ -7,11 +7,16 @@
 //   settling_disc frame PRM TOL [--set ...]: the body-fitted fluid problem
 //     in the disc's frame (prm/settling_disc_frame.prm): the drag per unit
 //     velocity, the `lift` column over the wall velocity, within TOL
-//     (relative) of Faxen's;
+//     (relative) of Faxen's, and of the set-up's own value D (relative
+//     tolerance RTOL) with `--expect-drag D:RTOL`;
 //   settling_disc ifem PRM TOL [--set ...]: the IFEM scene: the disc's
 //     settling velocity at the end within TOL (relative) of Faxen's
 //     terminal velocity (rho_s - rho_f) g pi r^2 / (D / U), and terminal:
-//     it changed by less than 3 % of itself over the last 20 % of the run.
+//     it changed by less than 3 % (`--terminal RTOL`: RTOL) of itself over
+//     the last 20 % of the run;
+//     each `--expect T=U:RTOL` also checks the settling velocity at the
+//     step nearest to time T against the set-up's own value U (relative
+//     tolerance RTOL).
 // The geometry and material numbers are read back from the parameters, so
 // the expectation follows the .prm.
 #include <ifem/base/parameters.h>
@@ -37,24 +42,6 @@ using namespace dealii;
 
 namespace
 {
-  std::map<std::string, std::vector<double>>
-  read_csv(const std::string &name)
-  {
-    std::ifstream                              in(name);
-    std::string                                line;
-    std::vector<std::string>                   cols;
-    std::map<std::string, std::vector<double>> out;
-    std::getline(in, line);
-    cols = Utilities::split_string_list(line, ',');
-    while (std::getline(in, line))
-      {
-        const auto v = Utilities::split_string_list(line, ',');
-        for (unsigned int i = 0; i < cols.size() && i < v.size(); ++i)
-          out[cols[i]].push_back(v[i].empty() ? NAN : std::stod(v[i]));
-      }
-    return out;
-  }
-
   double
   faxen_drag_per_velocity(const double mu, const double k)
   {
@@ -74,18 +61,36 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  AssertThrow(argc >= 4,
+  AssertThrow(argc >= 4 && argc % 2 == 0,
               ExcMessage("usage: settling_disc frame|ifem PRM TOL [--set "
-                         "entry=value ...]"));
+                         "entry=value ...] [--expect T=U:RTOL ...] "
+                         "[--terminal RTOL]"));
   const std::string                                mode = argv[1];
   const double                                     tol  = std::stod(argv[3]);
   std::vector<std::pair<std::string, std::string>> overrides
     = {{"Output/Output directory", "results"},
        {"Output/Write fields", "false"}};
+  std::vector<std::string> expectations, drag_expectations;
+  double                   terminal = 0.03;
   for (int i = 4; i + 1 < argc; i += 2)
     {
-      const std::string a  = argv[i + 1];
-      const auto        eq = a.find('=');
+      const std::string a = argv[i + 1];
+      if (std::string(argv[i]) == "--expect")
+        {
+          expectations.push_back(a);
+          continue;
+        }
+      if (std::string(argv[i]) == "--expect-drag")
+        {
+          drag_expectations.push_back(a);
+          continue;
+        }
+      if (std::string(argv[i]) == "--terminal")
+        {
+          terminal = std::stod(a);
+          continue;
+        }
+      const auto eq = a.find('=');
       overrides.emplace_back(a.substr(0, eq), a.substr(eq + 1));
     }
   const std::string text = ifem::read_file(argv[2]);
@@ -129,7 +134,7 @@ main(int argc, char **argv)
     return ifem_tests::exit_code();
 
   const double D_per_U = faxen_drag_per_velocity(mu, radius / half_width);
-  auto         st      = read_csv("results/statistics.csv");
+  auto         st      = ifem_tests::read_csv("results/statistics.csv");
   std::cout << std::setprecision(6);
   if (mode == "frame")
     {
@@ -142,6 +147,15 @@ main(int argc, char **argv)
                 << ", relative difference " << measured / D_per_U - 1
                 << std::endl;
       ifem_tests::check_close("D/U / Faxen", measured / D_per_U, 1., tol);
+      for (const auto &e : drag_expectations)
+        {
+          const auto   colon = e.find(':');
+          const double D_e   = std::stod(e.substr(0, colon));
+          const double rtol  = std::stod(e.substr(colon + 1));
+          std::cout << "body-fitted D/U expected " << D_e << " +- "
+                    << 100 * rtol << " %" << std::endl;
+          ifem_tests::check_close("D/U", measured, D_e, rtol * D_e);
+        }
     }
   else
     {
@@ -159,11 +173,29 @@ main(int argc, char **argv)
       ifem_tests::check_close("terminal: change over the last 20 %",
                               v_end / v_before,
                               1.,
-                              0.03);
+                              terminal);
       ifem_tests::check_close("area change",
                               st["disc_volume_change"].back(),
                               0.,
                               1e-3);
+      for (const auto &e : expectations)
+        {
+          const auto   eq = e.find('='), colon = e.find(':');
+          const double T_e  = std::stod(e.substr(0, eq));
+          const double U_e  = std::stod(e.substr(eq + 1, colon - eq - 1));
+          const double rtol = std::stod(e.substr(colon + 1));
+          unsigned int j    = 0;
+          for (unsigned int k = 1; k < t.size(); ++k)
+            if (std::abs(t[k] - T_e) < std::abs(t[j] - T_e))
+              j = k;
+          std::cout << "settling velocity at t = " << t[j] << ": " << -v[j]
+                    << " (expected " << U_e << " +- " << 100 * rtol << " %), "
+                    << -v[j] / U_t - 1 << " from Faxen" << std::endl;
+          ifem_tests::check_close("U(" + e.substr(0, eq) + ")",
+                                  -v[j],
+                                  U_e,
+                                  rtol * U_e);
+        }
     }
   return ifem_tests::exit_code();
 }

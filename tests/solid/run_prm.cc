@@ -151,21 +151,7 @@ main(int argc, char **argv)
     }
 
   // the whole columns, for the time series checks
-  std::map<std::string, std::vector<double>> columns;
-  {
-    std::ifstream in(directory + "/statistics.csv");
-    std::string   line;
-    std::getline(in, line);
-    const auto names = Utilities::split_string_list(line, ',');
-    while (std::getline(in, line))
-      {
-        std::istringstream ls(line);
-        std::string        field;
-        for (const auto &n : names)
-          if (std::getline(ls, field, ','))
-            columns[n].push_back(field.empty() ? 0. : std::stod(field));
-      }
-  }
+  auto columns = ifem_tests::read_csv(directory + "/statistics.csv", 0.);
   if (energy_tolerance >= 0)
     {
       // max |E(t) - E(0)| / E(0) over all rows
