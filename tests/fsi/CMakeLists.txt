@@ -132,16 +132,19 @@ foreach(_scheme explicit semi-implicit)
     EXPECT_FAILURE "fsi: step [0-9]+ .from t = .*Coupling scheme = ${_scheme}")
 endforeach()
 # Turek-Hron FSI1 (prm/turek_hron_fsi1.prm, implicit coupling, Q2 flag),
-# coarse: fluid level 1 (3960 DoFs), dt 0.05 to T = 3. The IFEM flag is
-# as thick as the kernel (doc/fsi_scenes.md): on this mesh its drag is
-# 3x the body-fitted one and the total +41 %, so the band is wide, but it
-# is one that the explicit step (blown up at this dt) or a flag without
-# elasticity (swept away: A_ux ~ 0.1) cannot meet; the run must also be
-# steady (drag changes < 3 % over the last fifth).
-# (Session 3's 35 x 2 flag and h 0.0125 at the flag, from one box over
-# cylinder, wake and flag refined twice: the .prm's finest level is for the
-# benchmark run below. A ';' cannot be passed through the test harness, so
-# session 3's two boxes cannot be written here.)
+# coarse: fluid level 1 with one box over cylinder, wake and flag refined
+# twice (h 0.0125 at the flag; the .prm's finer boxes are for the benchmark
+# run below), 35 x 2 flag, dt 0.05 to T = 3. The expectations are this
+# set-up's own values at t = 3, within 2 % (drag 17.70) and 3 % (A_ux
+# 0.1079e-3, A_uy 0.885e-3), and the drag steady (it changes by 1.5 % over
+# the last fifth). What they rest on: the same .prm at the benchmark's
+# resolution meets the published band (fsi_turek_hron_fsi1: drag +1.85 %,
+# A_uy +0.22 %); here the IFEM flag is as thick as the kernel, so drag is
+# +24 % and A_uy +8 % of the published 14.295 and 0.8209e-3. A flag at rest
+# (A = 0), one swept away without elasticity (A_ux ~ 0.1) and a blown-up
+# step fail. The flag still swings slowly about its steady state at t = 3
+# (A_uy 0.90e-3 at t = 3.2, 0.83e-3 at t = 4, drag within 0.2 %): the A
+# expectations hold for T = 3 only.
 ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
   COMPONENTS fsi PROGRAM fsi_run_checks ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
     --set "Mesh/Global refinements=1"
@@ -149,12 +152,15 @@ ifem_add_test(NAME fsi_turek_hron_fsi1_coarse SOURCE run_checks.cc
     --set "flag/Mesh/Grid arguments=35, 2 : 0.25, 0.19 : 0.6, 0.21 : true"
     --set "Time stepping/Time step=0.05"
     --set "Time stepping/End time=3" --set "Output/Write fields=false"
-    --set "Output/Output directory=fsi1_coarse"
-    --check drag=14.295:7.5 --check A_ux=0.0227e-3:0.2e-3
-    --check A_uy=0.8209e-3:1.5e-3 --steady drag:0.03)
+    --set "Output/Output directory=fsi1_coarse" --end 3
+    --check drag=17.70:0.35 --check A_ux=0.1079e-3:0.0032e-3
+    --check A_uy=0.885e-3:0.027e-3 --steady drag:0.02)
 # A lagged Jacobian kept across the implicit coupling's new elastic term
 # (Jacobian reuse over coupling) with MUMPS gives the solution of a fresh
-# Jacobian with KLU (FSI1, level 1, 10 steps); 1 and 2 ranks print the same.
+# Jacobian with KLU (FSI1, level 1, 10 steps), with fewer Jacobian
+# assemblies and factorizations (the fluid timer's "assemble Jacobian"
+# calls: 10 against 20, checked below 3/4) and more Newton iterations (40
+# against 20); 1 and 2 ranks print the same.
 foreach(_np 1 2)
   ifem_add_test(NAME fsi_solver_lagged_jacobian SOURCE solver_lagged_jacobian.cc
     COMPONENTS fsi MPI ${_np} ARGS ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm
