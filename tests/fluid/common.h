@@ -58,6 +58,7 @@ namespace ifem_tests
     ghosted = owned;
     return ghosted;
   }
+
   /**
    * The unit square or cube [0, 1]^dim (colorized: boundary ids 0 to
    * 2 dim - 1, if @p colorize), @p refinements times refined, and once
