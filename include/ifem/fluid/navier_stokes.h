@@ -393,7 +393,8 @@ namespace ifem
       /**
        * @name The discrete operator, for tests and custom drivers
        * assemble() computes system_rhs = -R(U) and, if @p assemble_matrix,
-       * system_matrix = dR/dU (the d tau/dU terms left out) at the
+       * system_matrix = dR/dU (with the d tau/dU terms that `Stabilization/
+       * Tau derivative` selects) at the
        * ghosted @p evaluation_point, condensed with the zero constraints.
        * If @p stabilization_point is given, tau and the element length are
        * computed from it instead of the evaluation point: with it fixed,
@@ -464,6 +465,11 @@ namespace ifem
       /** Back to the state before begin_time_step(). */
       void
       roll_back_time_step();
+      /** The extra lumped mass's terms of a transient step, condensed into
+          system_rhs and (if @p assemble_matrix) system_matrix. */
+      void
+      assemble_extra_mass(const TrilinosWrappers::MPI::Vector &evaluation_point,
+                          const bool                           assemble_matrix);
       /** Newton on the current step; returns its statistics or throws. */
       SolveInfo
       newton(const std::string &what);
