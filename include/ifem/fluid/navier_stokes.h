@@ -470,6 +470,28 @@ namespace ifem
       void
       assemble_extra_mass(const TrilinosWrappers::MPI::Vector &evaluation_point,
                           const bool                           assemble_matrix);
+      /** What line_search() found. */
+      struct LineSearch
+      {
+        /** The accepted step length and the residual there (system_rhs
+            holds that residual). */
+        double alpha    = 1.;
+        double residual = 0.;
+        /** The trial with the smallest residual. */
+        double best_alpha    = 0.;
+        double best_residual = 0.;
+        /** No trial decreased the residual (with `Line search` only). */
+        bool no_decrease = false;
+      };
+      /** The backtracking line search from @p present along @p update
+          (halving, Armijo 1e-4, 8 halvings); @p trial gets the accepted
+          state. */
+      LineSearch
+      line_search(const TrilinosWrappers::MPI::Vector &present,
+                  const TrilinosWrappers::MPI::Vector &update,
+                  const double                         residual,
+                  const TrilinosWrappers::MPI::Vector *stab,
+                  TrilinosWrappers::MPI::Vector       &trial);
       /** Newton on the current step; returns its statistics or throws. */
       SolveInfo
       newton(const std::string &what);

@@ -1,0 +1,464 @@
+// NavierStokes: Newton with its line search, the linear solvers, the
+// steady solve and the time step (advance, resolve).
+#include <ifem/base/exceptions.h>
+#include <ifem/fluid/navier_stokes.h>
+
+#include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace ifem
+{
+  namespace fluid
+  {
+    template <int dim>
+    unsigned int
+    NavierStokes<dim>::solve_linear(TrilinosWrappers::MPI::Vector       &update,
+                                    const TrilinosWrappers::MPI::Vector &rhs,
+                                    const bool new_matrix)
+    {
+      TimerOutput::Scope scope(timer, "linear solve");
+      update   = 0;
+      using LS = NavierStokesParameters::LinearSolver;
+      if (params.linear_solver == LS::direct)
+        {
+          // The factorization is kept, so that a reused Jacobian costs
+          // only the forward and backward substitution.
+          if (new_matrix || !direct_solver)
+            {
+              direct_solver.reset();
+              direct_control = std::make_unique<SolverControl>(1, 0);
+              TrilinosWrappers::SolverDirect::AdditionalData data(
+                false,
+                params.direct_solver_type);
+              direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
+                *direct_control,
+                data);
+              Timer factorization;
+              direct_solver->initialize(system_matrix);
+              if (params.verbose)
+                pcout << "    direct: " << system_matrix.m() << " rows, nnz "
+                      << system_matrix.n_nonzero_elements()
+                      << ", factorization " << factorization.wall_time() << " s"
+                      << std::endl;
+            }
+          Timer substitution;
+          direct_solver->solve(update, rhs);
+          if (params.verbose)
+            pcout << "    direct: solve " << substitution.wall_time() << " s"
+                  << std::endl;
+          return 0;
+        }
+
+      SolverControl control(params.linear_max_iterations,
+                            std::max(params.linear_tolerance * rhs.l2_norm(),
+                                     1e-15));
+      SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
+        control,
+        typename SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(
+          params.gmres_restart));
+      if (new_matrix || !preconditioner)
+        {
+          preconditioner.reset();
+          if (params.preconditioner
+              == NavierStokesParameters::Preconditioner::amg)
+            {
+              auto amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+              TrilinosWrappers::PreconditionAMG::AdditionalData data;
+              data.elliptic              = false;
+              data.higher_order_elements = false;
+              data.n_cycles              = 1;
+              data.smoother_sweeps       = 2;
+              data.aggregation_threshold = 1e-4;
+              data.smoother_type         = "ILU";
+              data.coarse_type           = "Amesos-KLU";
+              std::vector<std::vector<bool>> constant_modes;
+              DoFTools::extract_constant_modes(dof_handler,
+                                               ComponentMask(dim + 1, true),
+                                               constant_modes);
+              data.constant_modes = constant_modes;
+              amg->initialize(system_matrix, data);
+              preconditioner = std::move(amg);
+            }
+          else
+            {
+              auto ilu = std::make_unique<TrilinosWrappers::PreconditionILU>();
+              TrilinosWrappers::PreconditionILU::AdditionalData
+                data(params.ilu_fill, 1e-12, 1.0, 0);
+              ilu->initialize(system_matrix, data);
+              preconditioner = std::move(ilu);
+            }
+        }
+      try
+        {
+          gmres.solve(system_matrix, update, rhs, *preconditioner);
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          // An inexact Newton step is still a descent direction most of
+          // the time; the line search and the Newton test decide.
+          pcout << "    (GMRES did not reach its tolerance in "
+                << control.last_step() << " iterations)" << std::endl;
+        }
+      return control.last_step();
+    }
+
+    template <int dim>
+    typename NavierStokes<dim>::LineSearch
+    NavierStokes<dim>::line_search(const TrilinosWrappers::MPI::Vector &present,
+                                   const TrilinosWrappers::MPI::Vector &update,
+                                   const double residual,
+                                   const TrilinosWrappers::MPI::Vector *stab,
+                                   TrilinosWrappers::MPI::Vector       &trial)
+    {
+      TrilinosWrappers::MPI::Vector ghosted(owned_dofs, relevant_dofs, comm);
+      LineSearch                    ls;
+      double                        best_alpha = 0.;
+      double best_residual = std::numeric_limits<double>::infinity();
+      for (unsigned int k = 0;; ++k)
+        {
+          trial = present;
+          trial.add(ls.alpha, update);
+          ghosted = trial;
+          assemble(ghosted, false, stab);
+          ls.residual = system_rhs.l2_norm();
+          if (ls.residual < best_residual)
+            {
+              best_residual = ls.residual;
+              best_alpha    = ls.alpha;
+            }
+          if (!params.line_search
+              || ls.residual < (1. - 1e-4 * ls.alpha) * residual || k >= 8)
+            break;
+          ls.alpha *= 0.5;
+        }
+      ls.best_alpha    = best_alpha;
+      ls.best_residual = best_residual;
+      if (params.line_search
+          && !(ls.residual < (1. - 1e-4 * ls.alpha) * residual))
+        {
+          // No sufficient decrease in 8 halvings: never accept an increase
+          // of the residual. Keep the best trial if it still decreases it;
+          // otherwise the caller decides.
+          if (best_residual < residual)
+            {
+              if (best_alpha != ls.alpha)
+                {
+                  ls.alpha = best_alpha;
+                  trial    = present;
+                  trial.add(ls.alpha, update);
+                  ghosted = trial;
+                  assemble(ghosted, false, stab);
+                  ls.residual = system_rhs.l2_norm();
+                }
+            }
+          else
+            ls.no_decrease = true;
+        }
+      return ls;
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::newton(const std::string &what)
+    {
+      SolveInfo                     info;
+      TrilinosWrappers::MPI::Vector present(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector update(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector trial(owned_dofs, comm);
+
+      present = solution;
+      constraints.distribute(present);
+      solution = present;
+
+      // With `Jacobian reuse`, the last Jacobian (and its factorization)
+      // is kept while Newton contracts fast enough; it must have been
+      // assembled with the present BDF coefficients and mesh.
+      const TrilinosWrappers::MPI::Vector *stab
+        = use_stabilization_state ? &stabilization_state : nullptr;
+      const bool                  reuse   = params.jacobian_reuse > 0.;
+      const std::array<double, 4> bdf_now = {{bdf[0], bdf[1], bdf[2], bdf_dt}};
+      bool need_jacobian = !reuse || !jacobian_valid || jacobian_bdf != bdf_now;
+      assemble(solution, need_jacobian, stab);
+      bool fresh = need_jacobian;
+      if (need_jacobian)
+        {
+          jacobian_valid = true;
+          jacobian_bdf   = bdf_now;
+        }
+      // (A rejected old Jacobian below leaves the state, and so `solution`,
+      // unchanged; the loop then assembles a new one there.)
+      double residual       = system_rhs.l2_norm();
+      info.initial_residual = residual;
+      const double tolerance
+        = std::max(params.newton_tolerance,
+                   params.newton_relative_tolerance * residual);
+      if (params.verbose)
+        pcout << "    Newton 0: residual " << residual << std::endl;
+
+      while (residual > tolerance || !std::isfinite(residual))
+        {
+          if (info.newton_iterations >= params.newton_max_iterations
+              || !std::isfinite(residual))
+            {
+              std::ostringstream os;
+              os << what << ": Newton did not converge in "
+                 << info.newton_iterations << " iterations (residual "
+                 << residual << ", tolerance " << tolerance
+                 << "). Try a smaller time step, a ramp of the boundary "
+                    "data, or more Nonlinear solver/Max iterations.";
+              throw SolverFailure(os.str());
+            }
+          if (info.newton_iterations > 0 && need_jacobian && !fresh)
+            {
+              assemble(solution, true, stab);
+              fresh          = true;
+              jacobian_valid = true;
+            }
+          info.linear_iterations += solve_linear(update, system_rhs, fresh);
+          zero_constraints.distribute(update);
+          const bool fresh_jacobian = fresh;
+          fresh                     = false;
+
+          const LineSearch ls
+            = line_search(present, update, residual, stab, trial);
+          if (ls.no_decrease && fresh_jacobian && !freeze_tau
+              && params.tau_derivative
+                   != NavierStokesParameters::TauDerivative::none)
+            {
+              // Far from the solution the d tau / d u terms can spoil the
+              // direction: through the flow-direction length h = 2|u| /
+              // sum |u.grad N|, tau and its derivative vary like 1/|u|^2
+              // where the flow starts from rest. One step with tau frozen
+              // (a Picard step in tau), then the exact Jacobian again.
+              freeze_tau = true;
+              assemble(solution, true, stab);
+              fresh          = true;
+              jacobian_valid = true;
+              if (params.verbose)
+                pcout << "    Newton " << info.newton_iterations + 1
+                      << ": no descent with d tau/du, one step with tau "
+                         "frozen"
+                      << std::endl;
+              continue;
+            }
+          if (ls.no_decrease && fresh_jacobian)
+            {
+              // (an old Jacobian is replaced below)
+              std::ostringstream os;
+              os << what << ": the Newton line search found no decrease "
+                 << "of the residual " << residual << " in 8 halvings "
+                 << "of the step (smallest " << ls.best_residual
+                 << " at step length " << ls.best_alpha << ", Newton "
+                 << "iteration " << info.newton_iterations + 1
+                 << "). The Jacobian does not fit the residual or the "
+                    "state is too far from a solution: try a smaller "
+                    "time step or a ramp of the boundary data.";
+              throw SolverFailure(os.str());
+            }
+          ++info.newton_iterations;
+          if (reuse)
+            {
+              // An old Jacobian that does not give a descent is replaced
+              // before the step is taken.
+              if (!fresh_jacobian && !(ls.residual < residual))
+                {
+                  need_jacobian = true;
+                  if (params.verbose)
+                    pcout << "    Newton " << info.newton_iterations
+                          << ": old Jacobian rejected (residual " << ls.residual
+                          << ")" << std::endl;
+                  continue;
+                }
+              need_jacobian = ls.alpha < 1.
+                              || ls.residual > params.jacobian_reuse * residual;
+            }
+          freeze_tau = false;
+          present    = trial;
+          solution   = present;
+          residual   = ls.residual;
+          if (params.verbose)
+            pcout << "    Newton " << info.newton_iterations << ": residual "
+                  << residual << ", step " << ls.alpha << std::endl;
+        }
+      info.final_residual = residual;
+      return info;
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::solve_steady()
+    {
+      bdf        = {{0., 0., 0.}};
+      bdf_dt     = 0;
+      resolvable = false;
+      make_constraints(current_time);
+      use_stabilization_state = false;
+      const SolveInfo info    = newton("steady solve");
+      time_derivative         = 0;
+      return info;
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::advance()
+    {
+      if (params.time.is_steady())
+        throw InputError("Time stepping/Scheme = steady: NavierStokes::"
+                         "advance() needs bdf1 or bdf2");
+      begin_time_step();
+      return solve_time_step(time_step_name());
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::resolve()
+    {
+      AssertThrow(resolvable,
+                  ExcMessage("NavierStokes::resolve() needs a time step "
+                             "that advance() took (not undone by setup(), "
+                             "load(), refine_flagged_cells(), solve_steady() "
+                             "or a failed solve)"));
+      return solve_time_step(time_step_name() + ", re-solve");
+    }
+
+    template <int dim>
+    std::string
+    NavierStokes<dim>::time_step_name() const
+    {
+      return "time step " + std::to_string(current_step)
+             + " (t = " + Utilities::to_string(current_time) + ")";
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::begin_time_step()
+    {
+      resolvable                 = false;
+      step_start_older_solution  = older_solution;
+      step_start_time_derivative = time_derivative;
+      step_start_bdf             = bdf;
+      step_start_time            = current_time;
+      // The size of the last step: it differs from dt only after a
+      // restart with another Time step (load(prefix, true)).
+      const double dt_last = bdf_dt > 0. ? bdf_dt : params.time.dt;
+      step_start_bdf_dt    = dt_last;
+      const double w       = params.time.dt / dt_last;
+      older_solution       = old_solution;
+      old_solution         = solution;
+      ++current_step;
+      current_time += params.time.dt;
+      bdf = params.time.bdf_coefficients(current_step);
+      if (bdf[2] != 0. && w != 1.)
+        bdf = TimeStepping::bdf2_coefficients(params.time.dt, dt_last);
+      bdf_dt = params.time.dt;
+      make_constraints(current_time);
+      // Start Newton from the linear extrapolation u^n + w (u^n - u^{n-1})
+      // (2 u^n - u^{n-1} for equal steps), second-order close to the new
+      // solution.
+      if (current_step >= 2)
+        {
+          TrilinosWrappers::MPI::Vector guess(owned_dofs, comm),
+            tmp(owned_dofs, comm);
+          guess = old_solution;
+          guess *= 1. + w;
+          tmp = older_solution;
+          guess.add(-w, tmp);
+          solution = guess;
+        }
+      use_stabilization_state = params.tau_extrapolated;
+      if (use_stabilization_state)
+        {
+          // The extrapolation: the Newton start above (u^n in step 1). It
+          // stays for every solve of this step (resolve()).
+          stabilization_state.reinit(owned_dofs, relevant_dofs, comm);
+          stabilization_state = current_step >= 2 ? solution : old_solution;
+        }
+    }
+
+    template <int dim>
+    SolveInfo
+    NavierStokes<dim>::solve_time_step(const std::string &what)
+    {
+      try
+        {
+          const SolveInfo info = newton(what);
+          compute_time_derivative();
+          resolvable = true;
+          return info;
+        }
+      catch (const SolverFailure &)
+        {
+          // Back to the last good state, so the caller can write it.
+          roll_back_time_step();
+          throw;
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::compute_time_derivative()
+    {
+      TrilinosWrappers::MPI::Vector dudt(owned_dofs, comm),
+        tmp(owned_dofs, comm);
+      dudt = solution;
+      dudt *= bdf[0] / bdf_dt;
+      tmp = old_solution;
+      dudt.add(bdf[1] / bdf_dt, tmp);
+      tmp = older_solution;
+      dudt.add(bdf[2] / bdf_dt, tmp);
+      time_derivative = dudt;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::roll_back_time_step()
+    {
+      resolvable      = false;
+      solution        = old_solution;
+      old_solution    = older_solution;
+      older_solution  = step_start_older_solution;
+      time_derivative = step_start_time_derivative;
+      bdf             = step_start_bdf;
+      bdf_dt          = step_start_bdf_dt;
+      --current_step;
+      current_time = step_start_time;
+      make_constraints(current_time);
+    }
+
+#define IFEM_INSTANTIATE(dim)                                                   \
+  template unsigned int NavierStokes<dim>::solve_linear(                        \
+    TrilinosWrappers::MPI::Vector &,                                            \
+    const TrilinosWrappers::MPI::Vector &,                                      \
+    const bool);                                                                \
+  template typename NavierStokes<dim>::LineSearch                               \
+  NavierStokes<dim>::line_search(const TrilinosWrappers::MPI::Vector &,         \
+                                 const TrilinosWrappers::MPI::Vector &,         \
+                                 const double,                                  \
+                                 const TrilinosWrappers::MPI::Vector *,         \
+                                 TrilinosWrappers::MPI::Vector &);              \
+  template SolveInfo   NavierStokes<dim>::newton(const std::string &);          \
+  template SolveInfo   NavierStokes<dim>::solve_steady();                       \
+  template SolveInfo   NavierStokes<dim>::advance();                            \
+  template SolveInfo   NavierStokes<dim>::resolve();                            \
+  template std::string NavierStokes<dim>::time_step_name() const;               \
+  template void        NavierStokes<dim>::begin_time_step();                    \
+  template SolveInfo   NavierStokes<dim>::solve_time_step(const std::string &); \
+  template void        NavierStokes<dim>::compute_time_derivative();            \
+  template void        NavierStokes<dim>::roll_back_time_step();
+
+    IFEM_INSTANTIATE(2)
+    IFEM_INSTANTIATE(3)
+#undef IFEM_INSTANTIATE
+  } // namespace fluid
+} // namespace ifem
