@@ -31,16 +31,6 @@ namespace ifem
     {
       const std::string section = "Monitors";
 
-      std::string
-      trim(const std::string &s)
-      {
-        const auto b = s.find_first_not_of(" \t\n\r");
-        if (b == std::string::npos)
-          return "";
-        const auto e = s.find_last_not_of(" \t\n\r");
-        return s.substr(b, e - b + 1);
-      }
-
       /** Splits at @p sep and trims; keeps empty fields. */
       std::vector<std::string>
       split(const std::string &s, const char sep)
@@ -49,7 +39,7 @@ namespace ifem
         std::string              field;
         std::istringstream       in(s);
         while (std::getline(in, field, sep))
-          out.push_back(trim(field));
+          out.push_back(Utilities::trim(field));
         if (!s.empty() && s.back() == sep)
           out.emplace_back();
         return out;
@@ -78,7 +68,7 @@ namespace ifem
       double
       to_double(const std::string &s, bool &ok)
       {
-        const std::string t = trim(s);
+        const std::string t = Utilities::trim(s);
         if (t.empty())
           {
             ok = false;
@@ -125,7 +115,7 @@ namespace ifem
               const std::string &entry,
               const std::string &item)
       {
-        const std::string name = trim(s);
+        const std::string name = Utilities::trim(s);
         const bool        ok
           = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
@@ -253,7 +243,7 @@ namespace ifem
       {
         const std::string entry = "Force boundary ids";
         force_boundary_ids.clear();
-        const std::string value = trim(prm.get(entry));
+        const std::string value = Utilities::trim(prm.get(entry));
         if (!value.empty())
           for (const auto &item : split(value, ','))
             {
@@ -279,7 +269,7 @@ namespace ifem
       reference_velocity = prm.get_double("Reference velocity");
       reference_length   = prm.get_double("Reference length");
       {
-        const std::string area = trim(prm.get("Reference area"));
+        const std::string area = Utilities::trim(prm.get("Reference area"));
         if (area.empty())
           reference_area = reference_length;
         else
@@ -306,7 +296,7 @@ namespace ifem
       // Pressure difference points
       {
         const std::string entry = "Pressure difference points";
-        const std::string value = trim(prm.get(entry));
+        const std::string value = Utilities::trim(prm.get(entry));
         pressure_difference     = !value.empty();
         if (pressure_difference)
           {
