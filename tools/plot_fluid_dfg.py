@@ -19,8 +19,8 @@ against the references 6.18533, 0.009401 (reference-values.md) and 0.1710
 (Braack & Richter 2006) over the run's wall time; default PNG
 doc/figures/fluid_dfg3d1z_error_vs_time.png.
 
---point adds a run whose statistics.csv is gone (the earlier sessions' runs,
-recorded in doc/fluid.md): LABEL=WALL,CD_ERR,CL_ERR,ST_ERR with the errors in
+--point adds a run by its recorded values (the runs of doc/fluid.md whose
+statistics.csv is not kept): LABEL=WALL,CD_ERR,CL_ERR,ST_ERR with the errors in
 percent, e.g. "level 3=874,3.91,3.30,-2.44". --from may be LABEL=T per run
 directory ("--from-run LABEL=T"), so a run can be evaluated over its last
 periods.

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Turek-Hron FSI1: error of drag and A_uy against wall time (doc/benchmarks.md).
 
-The rows are those of doc/fsi_scenes.md section 4 (runs of sessions 3 and 4
-on the loaded 2-core machine; the first with KLU to T = 6, the others with
+The rows are those of doc/fsi_scenes.md section 4 (runs on the loaded
+2-core machine; the first with KLU to T = 6, the others with
 MUMPS and the lagged Jacobian, dt 0.04): fluid h at the flag, DoFs, wall
 seconds of the whole run, drag and A_uy. Usage: tools/plot_fsi1_error_vs_wall.py [PNG]
 """

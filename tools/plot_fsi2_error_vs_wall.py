@@ -87,7 +87,7 @@ def main():
     ax.set_xlabel("wall time of the run [s] (2 shared cores, loaded)")
     ax.set_ylabel("|relative error| vs Turek & Hron 2006")
     ax.set_title("FSI2: error against wall time\n"
-                 "(grey: issue 5's 10 % amplitude --, 5 % frequency :)")
+                 "(grey: the targets, 10 % amplitude --, 5 % frequency :)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(args.output, dpi=90)

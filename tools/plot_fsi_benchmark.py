@@ -15,7 +15,7 @@ Usage: tools/plot_fsi_benchmark.py BUILD/ifem [--plot] [--solvers LIST]
 --table FILE: take the rows from this script's earlier output instead of
 running. --solvers: comma-separated of direct, ilu, amg (GMRES with Ifpack ILU or ML
 AMG); default direct. --set entries go to every run (e.g. the disc's
-Poisson ratio). The plot (session 3) takes its errors from ERRORS below.
+Poisson ratio). The plot takes its errors from ERRORS below.
 """
 import os, re, subprocess, sys, tempfile
 
@@ -110,7 +110,7 @@ if "--plot" in sys.argv:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    # doc/fsi.md, session 3 (nu 0.49, the levels above, one turn T = 7.2):
+    # doc/fsi.md (nu 0.49, the levels above, one turn T = 7.2):
     # max |dV/V| over the turn (exact: 0) and the max centroid-path change
     # to the next finer level (t <= 7)
     AREA = [1.322e-2, 7.21e-3, 3.37e-3]

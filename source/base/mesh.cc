@@ -129,8 +129,8 @@ namespace ifem
                                               steps,
                                               Point<2>(x0, 0.),
                                               Point<2>(x1, 0.41));
-    // The block comes first when it lies upstream, so that the cells keep
-    // the order (and a checkpoint its meaning) of the earlier versions.
+    // The block comes first when it lies upstream: the cells keep one fixed
+    // order, on which existing checkpoints of these meshes rely.
     if (join_x == x1)
       GridGenerator::merge_triangulations(block, channel, result, 1e-12, true);
     else

@@ -268,7 +268,9 @@ namespace ifem
             break;
         }
       os << " The output holds the solids' last good configuration (t = "
-         << time_n << ") and the fluid of the last solve.";
+         << time_n
+         << ") and the fluid's present solution (its last good step if "
+            "the fluid solve failed).";
       try
         {
           if (output.write_fields && is_set_up)

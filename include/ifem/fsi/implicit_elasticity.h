@@ -1,7 +1,7 @@
 /**
  * @file
  * The solid's elastic force at the end of the time step inside the fluid's
- * Newton solve (`FSI/Coupling scheme = implicit`, issue 5): a
+ * Newton solve (`FSI/Coupling scheme = implicit`): a
  * fluid::CouplingTerm whose force is F(u) = S^T (-f_int(d(u))) with
  * d(u) = d_base + c I u and whose Jacobian is -c S^T K(d) I, assembled as
  * one dense block W_e^T K_e W_e per solid element.
