@@ -115,6 +115,7 @@ foreach(_c base fluid solid coupling fsi scenes)
     add_subdirectory(${_c})
   endif()
 endforeach()
+add_subdirectory(physics)
 
 # The installed library: `cmake --install`, then the tutorial program of
 # doc/tutorial/step-1 configured with find_package(ifem), built and run.

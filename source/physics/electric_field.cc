@@ -1,0 +1,1061 @@
+#include <ifem/base/exceptions.h>
+#include <ifem/physics/electric_field.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/mpi_remote_point_evaluation.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace ifem
+{
+  namespace physics
+  {
+    namespace
+    {
+      const std::string section = "Electric field";
+
+      std::string
+      entry(const std::string &name)
+      {
+        return section + "/" + name;
+      }
+
+      std::vector<ElectricFieldParameters::Electrode>
+      parse_electrodes(const std::string &text, const bool ac)
+      {
+        std::vector<ElectricFieldParameters::Electrode> electrodes;
+        std::set<types::boundary_id>                    seen;
+        for (const auto &item : Utilities::split_string_list(text, ','))
+          {
+            const auto        parts = Utilities::split_string_list(item, ':');
+            const std::string what
+              = entry("Electrodes") + ": the item '" + item + "'";
+            if (parts.size() < 2 || parts.size() > 3)
+              throw InputError(what
+                               + " is not 'id : potential' or 'id : "
+                                 "amplitude : phase'");
+            ElectricFieldParameters::Electrode e;
+            try
+              {
+                const int id = Utilities::string_to_int(parts[0]);
+                if (id < 0 || id >= 255)
+                  throw InputError("");
+                e.boundary_id   = static_cast<types::boundary_id>(id);
+                e.amplitude     = Utilities::string_to_double(parts[1]);
+                e.phase_degrees = parts.size() == 3
+                                    ? Utilities::string_to_double(parts[2])
+                                    : 0.;
+              }
+            catch (...)
+              {
+                throw InputError(what
+                                 + " does not hold a boundary id in "
+                                   "[0, 254] and numbers");
+              }
+            if (parts.size() == 3 && !ac)
+              throw InputError(what + " has a phase, but Mode = dc");
+            if (!seen.insert(e.boundary_id).second)
+              throw InputError(entry("Electrodes") + ": the boundary id "
+                               + parts[0] + " is given twice");
+            electrodes.push_back(e);
+          }
+        return electrodes;
+      }
+
+      /**
+       * E = -grad phi and |E_rms|^2 of the discrete potential, for the
+       * output.
+       */
+      template <int dim>
+      class FieldPostprocessor : public DataPostprocessor<dim>
+      {
+      public:
+        explicit FieldPostprocessor(const unsigned int n_parts)
+            : n_parts(n_parts)
+        {}
+
+        void
+        evaluate_scalar_field(
+          const DataPostprocessorInputs::Scalar<dim> &inputs,
+          std::vector<Vector<double>> &computed_quantities) const override
+        {
+          for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
+            {
+              const Tensor<1, dim> E = -inputs.solution_gradients[q];
+              for (unsigned int d = 0; d < dim; ++d)
+                computed_quantities[q][d] = E[d];
+              computed_quantities[q][dim] = E.norm_square();
+            }
+        }
+
+        void
+        evaluate_vector_field(
+          const DataPostprocessorInputs::Vector<dim> &inputs,
+          std::vector<Vector<double>> &computed_quantities) const override
+        {
+          for (unsigned int q = 0; q < inputs.solution_gradients.size(); ++q)
+            {
+              double E2 = 0.;
+              for (unsigned int p = 0; p < 2; ++p)
+                {
+                  const Tensor<1, dim> E = -inputs.solution_gradients[q][p];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    computed_quantities[q][p * dim + d] = E[d];
+                  E2 += E.norm_square();
+                }
+              computed_quantities[q][2 * dim] = 0.5 * E2;
+            }
+        }
+
+        std::vector<std::string>
+        get_names() const override
+        {
+          std::vector<std::string> names;
+          for (unsigned int p = 0; p < n_parts; ++p)
+            for (unsigned int d = 0; d < dim; ++d)
+              names.emplace_back(n_parts == 1 ? "E"
+                                              : (p == 0 ? "E_re" : "E_im"));
+          names.emplace_back("E2_rms");
+          return names;
+        }
+
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>
+        get_data_component_interpretation() const override
+        {
+          std::vector<DataComponentInterpretation::DataComponentInterpretation>
+            interpretation(
+              n_parts * dim,
+              DataComponentInterpretation::component_is_part_of_vector);
+          interpretation.push_back(
+            DataComponentInterpretation::component_is_scalar);
+          return interpretation;
+        }
+
+        UpdateFlags
+        get_needed_update_flags() const override
+        {
+          return update_gradients;
+        }
+
+      private:
+        const unsigned int n_parts;
+      };
+    } // namespace
+
+
+
+    double
+    ElectricFieldParameters::angular_frequency() const
+    {
+      return mode == Mode::ac ? 2. * M_PI * frequency : 0.;
+    }
+
+
+
+    bool
+    ElectricFieldParameters::resolve_due(const unsigned int step) const
+    {
+      if (resolve_interval == 0)
+        return step == 0;
+      return step % resolve_interval == 0;
+    }
+
+
+
+    void
+    ElectricFieldParameters::declare_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection(section);
+      prm.declare_entry("Mode",
+                        "dc",
+                        Patterns::Selection("dc|ac"),
+                        "dc: div(sigma grad phi) = 0; ac: the phasor "
+                        "equation div(eps* grad phi) = 0 with eps* = eps - "
+                        "j sigma / omega.");
+      prm.declare_entry("Frequency",
+                        "0",
+                        Patterns::Double(),
+                        "The AC frequency f in Hz (omega = 2 pi f); must be "
+                        "positive with Mode = ac, unused with dc.");
+      prm.declare_entry("Conductivity",
+                        "1",
+                        Patterns::Double(),
+                        "The medium's conductivity sigma (S/m), >= 0; "
+                        "positive with Mode = dc.");
+      prm.declare_entry("Permittivity",
+                        "0",
+                        Patterns::Double(),
+                        "The medium's permittivity eps (F/m), >= 0.");
+      prm.declare_entry("Electrodes",
+                        "",
+                        Patterns::Anything(),
+                        "Comma-separated 'boundary id : potential' items "
+                        "(V); with Mode = ac the potential is the phasor's "
+                        "amplitude, optionally followed by ': phase' in "
+                        "degrees. Every other boundary is insulating.");
+      prm.declare_entry("Re-solve interval",
+                        "0",
+                        Patterns::Integer(0),
+                        "The field is solved at step 0 and then every this "
+                        "many steps (0: once).");
+      prm.declare_entry("Polynomial degree",
+                        "1",
+                        Patterns::Integer(1, 4),
+                        "The degree of the potential's FE_Q.");
+      prm.declare_entry("Linear solver",
+                        "iterative",
+                        Patterns::Selection("iterative|direct"),
+                        "iterative: CG (dc) or GMRES (ac) with AMG; direct: "
+                        "a sparse direct solver (small meshes).");
+      prm.declare_entry("Tolerance",
+                        "1e-10",
+                        Patterns::Double(0.),
+                        "The iterative solver's relative residual.");
+      prm.leave_subsection();
+    }
+
+
+
+    void
+    ElectricFieldParameters::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection(section);
+      mode             = prm.get("Mode") == "ac" ? Mode::ac : Mode::dc;
+      frequency        = prm.get_double("Frequency");
+      conductivity     = prm.get_double("Conductivity");
+      permittivity     = prm.get_double("Permittivity");
+      resolve_interval = prm.get_integer("Re-solve interval");
+      degree           = prm.get_integer("Polynomial degree");
+      direct_solver    = prm.get("Linear solver") == "direct";
+      tolerance        = prm.get_double("Tolerance");
+      const std::string electrode_text = prm.get("Electrodes");
+      prm.leave_subsection();
+
+      const auto value = [](const double x) {
+        std::ostringstream os;
+        os << x;
+        return os.str();
+      };
+      if (conductivity < 0.)
+        throw InputError(entry("Conductivity") + " = " + value(conductivity)
+                         + " is negative");
+      if (permittivity < 0.)
+        throw InputError(entry("Permittivity") + " = " + value(permittivity)
+                         + " is negative");
+      if (frequency < 0.)
+        throw InputError(entry("Frequency") + " = " + value(frequency)
+                         + " is negative");
+      if (mode == Mode::ac && frequency == 0.)
+        throw InputError(entry("Frequency")
+                         + " = 0 with Mode = ac: an AC field needs a positive "
+                           "frequency (use Mode = dc for a steady field)");
+      if (mode == Mode::dc && conductivity == 0.)
+        throw InputError(entry("Conductivity")
+                         + " = 0 with Mode = dc: the DC potential needs a "
+                           "conducting medium");
+      if (mode == Mode::ac && conductivity == 0. && permittivity == 0.)
+        throw InputError(entry("Conductivity") + " and " + entry("Permittivity")
+                         + " are both 0");
+      if (!(tolerance > 0.))
+        throw InputError(entry("Tolerance") + " must be positive");
+      electrodes = parse_electrodes(electrode_text, mode == Mode::ac);
+    }
+
+
+
+    template <int dim>
+    ElectricField<dim>::ElectricField(const Triangulation<dim> &triangulation,
+                                      const Mapping<dim>       &mapping,
+                                      const ElectricFieldParameters &parameters)
+        : triangulation(triangulation)
+        , mapping(mapping)
+        , parameters(parameters)
+        , n_parts(parameters.mode == ElectricFieldParameters::Mode::ac ? 2 : 1)
+        , medium(
+            [sigma = parameters.conductivity, eps = parameters.permittivity](
+              const typename Triangulation<dim>::active_cell_iterator &) {
+              return Medium{sigma, eps};
+            })
+        , fe(FE_Q<dim>(parameters.degree), n_parts)
+        , dof_handler(triangulation)
+        , fe_field(FE_Q<dim>(parameters.degree), dim * n_parts)
+        , field_dof_handler(triangulation)
+        , postprocessor(std::make_unique<FieldPostprocessor<dim>>(n_parts))
+    {
+      // The signals fire on all ranks, so all ranks set up again together.
+      auto &signals = const_cast<Triangulation<dim> &>(triangulation).signals;
+      const auto changed = [this]() {
+        mesh_changed = true;
+        solved       = false;
+      };
+      connections.emplace_back(signals.any_change.connect(changed));
+      connections.emplace_back(signals.mesh_movement.connect(changed));
+      connections.emplace_back(
+        signals.post_distributed_repartition.connect(changed));
+      connections.emplace_back(signals.post_distributed_load.connect(changed));
+    }
+
+
+
+    template <int dim>
+    ElectricField<dim>::~ElectricField()
+    {
+      connections.clear();
+      dof_handler.clear();
+      field_dof_handler.clear();
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::set_medium(const MediumFunction &m)
+    {
+      medium = m;
+      solved = false;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::set_boundary_potential(
+      const types::boundary_id                    boundary_id,
+      const std::shared_ptr<const Function<dim>> &f)
+    {
+      AssertThrow(f && f->n_components == n_parts,
+                  ExcMessage("the boundary potential needs "
+                             + std::to_string(n_parts) + " component(s)"));
+      boundary_functions[boundary_id] = f;
+      mesh_changed                    = true;
+      solved                          = false;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::set_source(
+      const std::shared_ptr<const Function<dim>> &f)
+    {
+      AssertThrow(!f || f->n_components == n_parts,
+                  ExcMessage("the source needs " + std::to_string(n_parts)
+                             + " component(s)"));
+      source = f;
+      solved = false;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::check_boundary_ids() const
+    {
+      std::set<types::boundary_id> local;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary())
+              local.insert(face->boundary_id());
+      const std::vector<types::boundary_id> all
+        = Utilities::MPI::compute_set_union(
+          std::vector<types::boundary_id>(local.begin(), local.end()),
+          triangulation.get_communicator());
+      const std::set<types::boundary_id> on_mesh(all.begin(), all.end());
+
+      std::string ids;
+      for (const auto id : on_mesh)
+        ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+      for (const auto &e : parameters.electrodes)
+        if (on_mesh.count(e.boundary_id) == 0)
+          throw InputError(entry("Electrodes") + ": the boundary id "
+                           + std::to_string(e.boundary_id)
+                           + " is not on the mesh (its boundary ids are " + ids
+                           + ")");
+      for (const auto &b : boundary_functions)
+        if (on_mesh.count(b.first) == 0)
+          throw InputError(section + ": the boundary id "
+                           + std::to_string(b.first)
+                           + " of a boundary potential is not on the mesh");
+      if (parameters.electrodes.empty() && boundary_functions.empty())
+        throw InputError(entry("Electrodes")
+                         + " is empty: the potential needs at least one "
+                           "electrode");
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::setup()
+    {
+      check_boundary_ids();
+      const MPI_Comm comm = triangulation.get_communicator();
+
+      dof_handler.distribute_dofs(fe);
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      DoFTools::extract_locally_relevant_dofs(dof_handler,
+                                              locally_relevant_dofs);
+
+      constraints.clear();
+      constraints.reinit(locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+      for (const auto &e : parameters.electrodes)
+        if (boundary_functions.count(e.boundary_id) == 0)
+          {
+            const double   phase = e.phase_degrees * M_PI / 180.;
+            Vector<double> value(n_parts);
+            value[0] = e.amplitude * std::cos(phase);
+            if (n_parts == 2)
+              value[1] = e.amplitude * std::sin(phase);
+            VectorTools::interpolate_boundary_values(
+              mapping,
+              dof_handler,
+              e.boundary_id,
+              Functions::ConstantFunction<dim>(value),
+              constraints);
+          }
+      for (const auto &b : boundary_functions)
+        VectorTools::interpolate_boundary_values(mapping,
+                                                 dof_handler,
+                                                 b.first,
+                                                 *b.second,
+                                                 constraints);
+      constraints.close();
+
+      {
+        DynamicSparsityPattern dsp(locally_relevant_dofs);
+        DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+        SparsityTools::distribute_sparsity_pattern(dsp,
+                                                   locally_owned_dofs,
+                                                   comm,
+                                                   locally_relevant_dofs);
+        system_matrix.reinit(locally_owned_dofs, locally_owned_dofs, dsp, comm);
+      }
+      if (n_parts == 2)
+        {
+          Table<2, DoFTools::Coupling> coupling(2, 2);
+          coupling.fill(DoFTools::none);
+          coupling(0, 0) = coupling(1, 1) = DoFTools::always;
+          DynamicSparsityPattern dsp(locally_relevant_dofs);
+          DoFTools::make_sparsity_pattern(dof_handler,
+                                          coupling,
+                                          dsp,
+                                          constraints,
+                                          false);
+          SparsityTools::distribute_sparsity_pattern(dsp,
+                                                     locally_owned_dofs,
+                                                     comm,
+                                                     locally_relevant_dofs);
+          preconditioner_matrix.reinit(locally_owned_dofs,
+                                       locally_owned_dofs,
+                                       dsp,
+                                       comm);
+        }
+      system_rhs.reinit(locally_owned_dofs, comm);
+      solution.reinit(locally_owned_dofs, locally_relevant_dofs, comm);
+
+      // The recovered field and its mass matrix (each component with itself).
+      field_dof_handler.distribute_dofs(fe_field);
+      const IndexSet field_owned = field_dof_handler.locally_owned_dofs();
+      IndexSet       field_relevant;
+      DoFTools::extract_locally_relevant_dofs(field_dof_handler,
+                                              field_relevant);
+      field_constraints.clear();
+      field_constraints.reinit(field_relevant);
+      DoFTools::make_hanging_node_constraints(field_dof_handler,
+                                              field_constraints);
+      field_constraints.close();
+      {
+        const unsigned int           nc = fe_field.n_components();
+        Table<2, DoFTools::Coupling> coupling(nc, nc);
+        coupling.fill(DoFTools::none);
+        for (unsigned int c = 0; c < nc; ++c)
+          coupling(c, c) = DoFTools::always;
+        DynamicSparsityPattern dsp(field_relevant);
+        DoFTools::make_sparsity_pattern(field_dof_handler,
+                                        coupling,
+                                        dsp,
+                                        field_constraints,
+                                        false);
+        SparsityTools::distribute_sparsity_pattern(dsp,
+                                                   field_owned,
+                                                   comm,
+                                                   field_relevant);
+        field_mass_matrix.reinit(field_owned, field_owned, dsp, comm);
+      }
+      field.reinit(field_owned, field_relevant, comm);
+
+      const QGauss<dim>                    quadrature(parameters.degree + 1);
+      FEValues<dim>                        fe_values(mapping,
+                              fe_field,
+                              quadrature,
+                              update_values | update_JxW_values);
+      const unsigned int                   n = fe_field.n_dofs_per_cell();
+      FullMatrix<double>                   cell_matrix(n, n);
+      std::vector<types::global_dof_index> dofs(n);
+      for (const auto &cell : field_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_matrix = 0.;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci
+                    = fe_field.system_to_component_index(i).first;
+                  for (unsigned int j = 0; j < n; ++j)
+                    if (fe_field.system_to_component_index(j).first == ci)
+                      cell_matrix(i, j) += fe_values.shape_value(i, q)
+                                           * fe_values.shape_value(j, q)
+                                           * fe_values.JxW(q);
+                }
+            cell->get_dof_indices(dofs);
+            field_constraints.distribute_local_to_global(cell_matrix,
+                                                         dofs,
+                                                         field_mass_matrix);
+          }
+      field_mass_matrix.compress(VectorOperation::add);
+      mesh_changed = false;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::assemble()
+    {
+      system_matrix      = 0.;
+      system_rhs         = 0.;
+      const bool   ac    = n_parts == 2;
+      const double omega = parameters.angular_frequency();
+      if (ac)
+        preconditioner_matrix = 0.;
+
+      const QGauss<dim>  quadrature(parameters.degree + 1);
+      FEValues<dim>      fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients
+                                | update_quadrature_points | update_JxW_values);
+      const unsigned int n = fe.n_dofs_per_cell();
+      FullMatrix<double> cell_matrix(n, n), cell_preconditioner(n, n);
+      Vector<double>     cell_rhs(n);
+      std::vector<types::global_dof_index> dofs(n);
+      std::vector<Vector<double>>          source_values(quadrature.size(),
+                                                Vector<double>(n_parts));
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            const Medium m = medium(cell);
+            // sigma* = a + j b; the real system is
+            // [a -b; b a] (Re, Im) and its AMG is built on [|s| 0; 0 |s|].
+            const double a   = m.conductivity;
+            const double b   = ac ? omega * m.permittivity : 0.;
+            const double abs = std::sqrt(a * a + b * b);
+            if (source)
+              source->vector_value_list(fe_values.get_quadrature_points(),
+                                        source_values);
+            cell_matrix         = 0.;
+            cell_preconditioner = 0.;
+            cell_rhs            = 0.;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  const Tensor<1, dim> grad_i = fe_values.shape_grad(i, q);
+                  for (unsigned int j = 0; j < n; ++j)
+                    {
+                      const unsigned int cj
+                        = fe.system_to_component_index(j).first;
+                      const double k = grad_i * fe_values.shape_grad(j, q)
+                                       * fe_values.JxW(q);
+                      if (ci == cj)
+                        {
+                          cell_matrix(i, j) += a * k;
+                          cell_preconditioner(i, j) += abs * k;
+                        }
+                      else
+                        cell_matrix(i, j) += (ci == 0 ? -b : b) * k;
+                    }
+                  if (source)
+                    cell_rhs(i) += source_values[q][ci]
+                                   * fe_values.shape_value(i, q)
+                                   * fe_values.JxW(q);
+                }
+            cell->get_dof_indices(dofs);
+            constraints.distribute_local_to_global(cell_matrix,
+                                                   cell_rhs,
+                                                   dofs,
+                                                   system_matrix,
+                                                   system_rhs);
+            if (ac)
+              constraints.distribute_local_to_global(cell_preconditioner,
+                                                     dofs,
+                                                     preconditioner_matrix);
+          }
+      system_matrix.compress(VectorOperation::add);
+      system_rhs.compress(VectorOperation::add);
+      if (ac)
+        preconditioner_matrix.compress(VectorOperation::add);
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::solve_linear_system()
+    {
+      const MPI_Comm                comm = triangulation.get_communicator();
+      TrilinosWrappers::MPI::Vector x(locally_owned_dofs, comm);
+      const double                  rhs_norm = system_rhs.l2_norm();
+      iterations                             = 0;
+      if (rhs_norm > 0.)
+        {
+          SolverControl control(5000, parameters.tolerance * rhs_norm);
+          try
+            {
+              if (parameters.direct_solver)
+                {
+                  TrilinosWrappers::SolverDirect solver(control);
+                  solver.solve(system_matrix, x, system_rhs);
+                }
+              else
+                {
+                  std::vector<std::vector<bool>> constant_modes;
+                  DoFTools::extract_constant_modes(dof_handler,
+                                                   ComponentMask(n_parts, true),
+                                                   constant_modes);
+                  TrilinosWrappers::PreconditionAMG::AdditionalData data;
+                  data.elliptic              = true;
+                  data.higher_order_elements = parameters.degree > 1;
+                  data.smoother_sweeps       = 2;
+                  data.aggregation_threshold = 0.02;
+                  data.constant_modes        = constant_modes;
+                  TrilinosWrappers::PreconditionAMG amg;
+                  if (n_parts == 1)
+                    {
+                      amg.initialize(system_matrix, data);
+                      SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+                      cg.solve(system_matrix, x, system_rhs, amg);
+                    }
+                  else
+                    {
+                      amg.initialize(preconditioner_matrix, data);
+                      SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(
+                        control,
+                        SolverGMRES<
+                          TrilinosWrappers::MPI::Vector>::AdditionalData(100));
+                      gmres.solve(system_matrix, x, system_rhs, amg);
+                    }
+                  iterations = control.last_step();
+                }
+            }
+          catch (const SolverControl::NoConvergence &e)
+            {
+              std::ostringstream os;
+              os << section << ": the potential's linear solver did not "
+                 << "converge in " << e.last_step << " iterations (residual "
+                 << e.last_residual << ", target " << control.tolerance()
+                 << "); try Linear solver = direct or a larger Tolerance";
+              throw SolverFailure(os.str());
+            }
+        }
+      constraints.distribute(x);
+      solution = x;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::recover_field()
+    {
+      const MPI_Comm comm  = triangulation.get_communicator();
+      const IndexSet owned = field_dof_handler.locally_owned_dofs();
+      TrilinosWrappers::MPI::Vector rhs(owned, comm), x(owned, comm);
+
+      const QGauss<dim> quadrature(parameters.degree + 1);
+      FEValues<dim>     fe_values(mapping,
+                              fe_field,
+                              quadrature,
+                              update_values | update_JxW_values);
+      FEValues<dim> fe_values_phi(mapping, fe, quadrature, update_gradients);
+      const unsigned int                       n = fe_field.n_dofs_per_cell();
+      Vector<double>                           cell_rhs(n);
+      std::vector<types::global_dof_index>     dofs(n);
+      std::vector<std::vector<Tensor<1, dim>>> grad_phi(
+        quadrature.size(),
+        std::vector<Tensor<1, dim>>(n_parts));
+
+      for (const auto &cell : field_dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values_phi.reinit(dof_cell(cell, dof_handler));
+            fe_values_phi.get_function_gradients(solution, grad_phi);
+            cell_rhs = 0.;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int c
+                    = fe_field.system_to_component_index(i).first;
+                  cell_rhs(i) -= grad_phi[q][c / dim][c % dim]
+                                 * fe_values.shape_value(i, q)
+                                 * fe_values.JxW(q);
+                }
+            cell->get_dof_indices(dofs);
+            field_constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
+          }
+      rhs.compress(VectorOperation::add);
+
+      const double rhs_norm = rhs.l2_norm();
+      if (rhs_norm > 0.)
+        {
+          SolverControl                        control(1000, 1e-13 * rhs_norm);
+          TrilinosWrappers::PreconditionJacobi jacobi;
+          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+          jacobi.initialize(field_mass_matrix);
+          try
+            {
+              cg.solve(field_mass_matrix, x, rhs, jacobi);
+            }
+          catch (const SolverControl::NoConvergence &e)
+            {
+              throw SolverFailure(section
+                                  + ": the L2 projection of E did "
+                                    "not converge");
+            }
+        }
+      field_constraints.distribute(x);
+      field = x;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::solve()
+    {
+      if (mesh_changed)
+        setup();
+      assemble();
+      solve_linear_system();
+      recover_field();
+      solved = true;
+    }
+
+
+
+    template <int dim>
+    bool
+    ElectricField<dim>::is_solved() const
+    {
+      return solved;
+    }
+
+
+
+    template <int dim>
+    typename DoFHandler<dim>::active_cell_iterator
+    ElectricField<dim>::dof_cell(
+      const typename Triangulation<dim>::active_cell_iterator &cell,
+      const DoFHandler<dim>                                   &dh) const
+    {
+      return typename DoFHandler<dim>::active_cell_iterator(&triangulation,
+                                                            cell->level(),
+                                                            cell->index(),
+                                                            &dh);
+    }
+
+
+
+    namespace
+    {
+      /** Fills the field value from phi's and E*'s values and gradients
+          ([part] and [part * dim + d]). */
+      template <int dim>
+      FieldValue<dim>
+      field_value(const unsigned int                 n_parts,
+                  const std::vector<double>         &phi,
+                  const std::vector<Tensor<1, dim>> &grad_phi,
+                  const std::vector<double>         &E_star,
+                  const std::vector<Tensor<1, dim>> &grad_E_star)
+      {
+        FieldValue<dim> v;
+        v.phi_re = phi[0];
+        v.E_re   = -grad_phi[0];
+        if (n_parts == 2)
+          {
+            v.phi_im = phi[1];
+            v.E_im   = -grad_phi[1];
+          }
+        // |E_rms|^2 = f sum_p |E*_p|^2, f = 1/2 for amplitude phasors.
+        const double factor = n_parts == 2 ? 0.5 : 1.;
+        for (unsigned int c = 0; c < n_parts * dim; ++c)
+          {
+            v.E2_rms += factor * E_star[c] * E_star[c];
+            v.grad_E2_rms += factor * 2. * E_star[c] * grad_E_star[c];
+          }
+        return v;
+      }
+    } // namespace
+
+
+
+    namespace
+    {
+      /** A FieldValue as the flat tensor RemotePointEvaluation sends. */
+      template <int dim>
+      constexpr int packed_size = 3 + 3 * dim;
+
+      template <int dim>
+      Tensor<1, packed_size<dim>>
+      pack(const FieldValue<dim> &v)
+      {
+        Tensor<1, packed_size<dim>> t;
+        t[0] = v.phi_re;
+        t[1] = v.phi_im;
+        t[2] = v.E2_rms;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            t[3 + d]           = v.E_re[d];
+            t[3 + dim + d]     = v.E_im[d];
+            t[3 + 2 * dim + d] = v.grad_E2_rms[d];
+          }
+        return t;
+      }
+
+      template <int dim>
+      FieldValue<dim>
+      unpack(const Tensor<1, packed_size<dim>> &t)
+      {
+        FieldValue<dim> v;
+        v.phi_re = t[0];
+        v.phi_im = t[1];
+        v.E2_rms = t[2];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            v.E_re[d]        = t[3 + d];
+            v.E_im[d]        = t[3 + dim + d];
+            v.grad_E2_rms[d] = t[3 + 2 * dim + d];
+          }
+        return v;
+      }
+    } // namespace
+
+
+
+    template <int dim>
+    std::vector<FieldValue<dim>>
+    ElectricField<dim>::evaluate(const std::vector<Point<dim>> &points) const
+    {
+      AssertThrow(solved, ExcMessage("ElectricField::solve() has not run"));
+      Utilities::MPI::RemotePointEvaluation<dim> evaluation;
+      evaluation.reinit(points, triangulation, mapping);
+      for (unsigned int i = 0; i < points.size(); ++i)
+        if (!evaluation.point_found(i))
+          throw InputError(section + ": the point " + point_string(points[i])
+                           + " is outside the mesh");
+
+      // Each rank evaluates the points in its cells, at their reference
+      // coordinates, and sends the results to the rank that asked.
+      using Packed = Tensor<1, packed_size<dim>>;
+      const auto on_cells =
+        [&](const ArrayView<Packed> &values,
+            const typename Utilities::MPI::RemotePointEvaluation<dim>::CellData
+              &cell_data) {
+          for (unsigned int i = 0; i < cell_data.cells.size(); ++i)
+            {
+              const typename Triangulation<dim>::active_cell_iterator cell(
+                &triangulation,
+                cell_data.cells[i].first,
+                cell_data.cells[i].second);
+              const unsigned int begin = cell_data.reference_point_ptrs[i],
+                                 end   = cell_data.reference_point_ptrs[i + 1];
+              const std::vector<Point<dim>> unit_points(
+                cell_data.reference_point_values.begin() + begin,
+                cell_data.reference_point_values.begin() + end);
+              const auto cell_values
+                = evaluate(cell, Quadrature<dim>(unit_points));
+              for (unsigned int q = 0; q < cell_values.size(); ++q)
+                values[begin + q] = pack(cell_values[q]);
+            }
+        };
+      std::vector<Packed> results, buffer;
+      evaluation.template evaluate_and_process<Packed>(results,
+                                                       buffer,
+                                                       on_cells);
+
+      // A point on a face or vertex gets the average of its cells.
+      std::vector<FieldValue<dim>> values(points.size());
+      if (evaluation.is_map_unique())
+        for (unsigned int i = 0; i < points.size(); ++i)
+          values[i] = unpack<dim>(results[i]);
+      else
+        {
+          const auto &ptr = evaluation.get_point_ptrs();
+          for (unsigned int i = 0; i < points.size(); ++i)
+            {
+              Packed sum;
+              for (unsigned int k = ptr[i]; k < ptr[i + 1]; ++k)
+                sum += results[k];
+              values[i] = unpack<dim>(sum / double(ptr[i + 1] - ptr[i]));
+            }
+        }
+      return values;
+    }
+
+
+
+    template <int dim>
+    std::vector<FieldValue<dim>>
+    ElectricField<dim>::evaluate(
+      const typename Triangulation<dim>::active_cell_iterator &cell,
+      const Quadrature<dim>                                   &quadrature) const
+    {
+      AssertThrow(solved, ExcMessage("ElectricField::solve() has not run"));
+      Assert(cell->is_locally_owned() || cell->is_ghost(),
+             ExcMessage("the cell must be locally owned or a ghost"));
+      FEValues<dim> fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_gradients);
+      FEValues<dim> fe_values_field(mapping,
+                                    fe_field,
+                                    quadrature,
+                                    update_values | update_gradients);
+      fe_values.reinit(dof_cell(cell, dof_handler));
+      fe_values_field.reinit(dof_cell(cell, field_dof_handler));
+
+      const unsigned int                       nq = quadrature.size();
+      std::vector<Vector<double>>              phi(nq, Vector<double>(n_parts));
+      std::vector<std::vector<Tensor<1, dim>>> grad_phi(
+        nq,
+        std::vector<Tensor<1, dim>>(n_parts));
+      std::vector<Vector<double>> E_star(nq, Vector<double>(n_parts * dim));
+      std::vector<std::vector<Tensor<1, dim>>> grad_E_star(
+        nq,
+        std::vector<Tensor<1, dim>>(n_parts * dim));
+      fe_values.get_function_values(solution, phi);
+      fe_values.get_function_gradients(solution, grad_phi);
+      fe_values_field.get_function_values(field, E_star);
+      fe_values_field.get_function_gradients(field, grad_E_star);
+
+      std::vector<FieldValue<dim>> values(nq);
+      for (unsigned int q = 0; q < nq; ++q)
+        values[q]
+          = field_value(n_parts,
+                        std::vector<double>(phi[q].begin(), phi[q].end()),
+                        grad_phi[q],
+                        std::vector<double>(E_star[q].begin(), E_star[q].end()),
+                        grad_E_star[q]);
+      return values;
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::add_data_vectors(DataOut<dim, dim> &data_out) const
+    {
+      AssertThrow(solved, ExcMessage("ElectricField::solve() has not run"));
+      const std::vector<std::string> names
+        = n_parts == 1 ? std::vector<std::string>{"phi"}
+                       : std::vector<std::string>{"phi_re", "phi_im"};
+      data_out.add_data_vector(dof_handler, solution, names);
+      data_out.add_data_vector(dof_handler, solution, *postprocessor);
+    }
+
+
+
+    template <int dim>
+    std::string
+    ElectricField<dim>::write_output(const std::string &directory,
+                                     const std::string &basename,
+                                     const unsigned int counter) const
+    {
+      DataOut<dim> data_out;
+      data_out.attach_triangulation(triangulation);
+      add_data_vectors(data_out);
+      data_out.build_patches(mapping, parameters.degree);
+      return data_out.write_vtu_with_pvtu_record(
+        directory.empty() || directory.back() == '/' ? directory
+                                                     : directory + "/",
+        basename,
+        counter,
+        triangulation.get_communicator(),
+        4);
+    }
+
+
+
+    template <int dim>
+    const ElectricFieldParameters &
+    ElectricField<dim>::get_parameters() const
+    {
+      return parameters;
+    }
+
+
+
+    template <int dim>
+    const DoFHandler<dim> &
+    ElectricField<dim>::get_dof_handler() const
+    {
+      return dof_handler;
+    }
+
+
+
+    template <int dim>
+    const TrilinosWrappers::MPI::Vector &
+    ElectricField<dim>::get_potential() const
+    {
+      return solution;
+    }
+
+
+
+    template <int dim>
+    unsigned int
+    ElectricField<dim>::last_iterations() const
+    {
+      return iterations;
+    }
+
+
+
+    template <int dim>
+    types::global_dof_index
+    ElectricField<dim>::n_dofs() const
+    {
+      return dof_handler.n_dofs();
+    }
+
+
+
+    template class ElectricField<2>;
+    template class ElectricField<3>;
+  } // namespace physics
+} // namespace ifem
