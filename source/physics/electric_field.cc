@@ -503,6 +503,7 @@ namespace ifem
         field_mass_matrix.reinit(field_owned, field_owned, dsp, comm);
       }
       field.reinit(field_owned, field_relevant, comm);
+      field_energy_gradient.reinit(field_owned, field_relevant, comm);
 
       const QGauss<dim>                    quadrature(parameters.degree + 1);
       FEValues<dim>                        fe_values(mapping,
@@ -687,68 +688,140 @@ namespace ifem
 
 
 
+    namespace
+    {
+      /**
+       * The L2 projection onto the field's space of the values that
+       * @p values_at gives at the quadrature points of a cell ([q][c]).
+       */
+      template <int dim>
+      void
+      l2_project(const Mapping<dim>                   &mapping,
+                 const DoFHandler<dim>                &field_dof_handler,
+                 const AffineConstraints<double>      &field_constraints,
+                 const TrilinosWrappers::SparseMatrix &mass_matrix,
+                 const Quadrature<dim>                &quadrature,
+                 const std::function<
+                   void(const typename DoFHandler<dim>::active_cell_iterator &,
+                        std::vector<Vector<double>> &)> &values_at,
+                 TrilinosWrappers::MPI::Vector          &result)
+      {
+        const auto    &fe    = field_dof_handler.get_fe();
+        const MPI_Comm comm  = field_dof_handler.get_communicator();
+        const IndexSet owned = field_dof_handler.locally_owned_dofs();
+        TrilinosWrappers::MPI::Vector        rhs(owned, comm), x(owned, comm);
+        FEValues<dim>                        fe_values(mapping,
+                                fe,
+                                quadrature,
+                                update_values | update_JxW_values);
+        const unsigned int                   n = fe.n_dofs_per_cell();
+        Vector<double>                       cell_rhs(n);
+        std::vector<types::global_dof_index> dofs(n);
+        std::vector<Vector<double>>          values(quadrature.size(),
+                                           Vector<double>(fe.n_components()));
+        for (const auto &cell : field_dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fe_values.reinit(cell);
+              values_at(cell, values);
+              cell_rhs = 0.;
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                  cell_rhs(i)
+                    += values[q][fe.system_to_component_index(i).first]
+                       * fe_values.shape_value(i, q) * fe_values.JxW(q);
+              cell->get_dof_indices(dofs);
+              field_constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
+            }
+        rhs.compress(VectorOperation::add);
+
+        const double rhs_norm = rhs.l2_norm();
+        if (rhs_norm > 0.)
+          {
+            SolverControl control(1000, 1e-13 * rhs_norm);
+            TrilinosWrappers::PreconditionJacobi    jacobi;
+            SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+            jacobi.initialize(mass_matrix);
+            try
+              {
+                cg.solve(mass_matrix, x, rhs, jacobi);
+              }
+            catch (const SolverControl::NoConvergence &)
+              {
+                throw SolverFailure(section
+                                    + ": the L2 projection of the field did "
+                                      "not converge");
+              }
+          }
+        field_constraints.distribute(x);
+        result = x;
+      }
+    } // namespace
+
+
+
     template <int dim>
     void
     ElectricField<dim>::recover_field()
     {
-      const MPI_Comm comm  = triangulation.get_communicator();
-      const IndexSet owned = field_dof_handler.locally_owned_dofs();
-      TrilinosWrappers::MPI::Vector rhs(owned, comm), x(owned, comm);
+      const QGauss<dim>  quadrature(parameters.degree + 1);
+      const unsigned int nq = quadrature.size();
 
-      const QGauss<dim> quadrature(parameters.degree + 1);
-      FEValues<dim>     fe_values(mapping,
-                              fe_field,
-                              quadrature,
-                              update_values | update_JxW_values);
+      // E* = P(-grad phi), component p * dim + d for part p.
       FEValues<dim> fe_values_phi(mapping, fe, quadrature, update_gradients);
-      const unsigned int                       n = fe_field.n_dofs_per_cell();
-      Vector<double>                           cell_rhs(n);
-      std::vector<types::global_dof_index>     dofs(n);
       std::vector<std::vector<Tensor<1, dim>>> grad_phi(
-        quadrature.size(),
+        nq,
         std::vector<Tensor<1, dim>>(n_parts));
+      l2_project<dim>(
+        mapping,
+        field_dof_handler,
+        field_constraints,
+        field_mass_matrix,
+        quadrature,
+        [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+            std::vector<Vector<double>>                          &values) {
+          fe_values_phi.reinit(dof_cell(cell, dof_handler));
+          fe_values_phi.get_function_gradients(solution, grad_phi);
+          for (unsigned int q = 0; q < nq; ++q)
+            for (unsigned int c = 0; c < n_parts * dim; ++c)
+              values[q][c] = -grad_phi[q][c / dim][c % dim];
+        },
+        field);
 
-      for (const auto &cell : field_dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            fe_values.reinit(cell);
-            fe_values_phi.reinit(dof_cell(cell, dof_handler));
-            fe_values_phi.get_function_gradients(solution, grad_phi);
-            cell_rhs = 0.;
-            for (unsigned int q = 0; q < quadrature.size(); ++q)
-              for (unsigned int i = 0; i < n; ++i)
+      // G*_p = P(grad |E*_p|^2) = P(2 (grad E*_p)^T E*_p): the cell-wise
+      // gradient of E* is only first order at a point; its projection is
+      // smoother, like E* is of -grad phi.
+      FEValues<dim>               fe_values_field(mapping,
+                                    fe_field,
+                                    quadrature,
+                                    update_values | update_gradients);
+      std::vector<Vector<double>> E_star(nq, Vector<double>(n_parts * dim));
+      std::vector<std::vector<Tensor<1, dim>>> grad_E_star(
+        nq,
+        std::vector<Tensor<1, dim>>(n_parts * dim));
+      l2_project<dim>(
+        mapping,
+        field_dof_handler,
+        field_constraints,
+        field_mass_matrix,
+        quadrature,
+        [&](const typename DoFHandler<dim>::active_cell_iterator &cell,
+            std::vector<Vector<double>>                          &values) {
+          fe_values_field.reinit(cell);
+          fe_values_field.get_function_values(field, E_star);
+          fe_values_field.get_function_gradients(field, grad_E_star);
+          for (unsigned int q = 0; q < nq; ++q)
+            for (unsigned int p = 0; p < n_parts; ++p)
+              for (unsigned int d = 0; d < dim; ++d)
                 {
-                  const unsigned int c
-                    = fe_field.system_to_component_index(i).first;
-                  cell_rhs(i) -= grad_phi[q][c / dim][c % dim]
-                                 * fe_values.shape_value(i, q)
-                                 * fe_values.JxW(q);
+                  double g = 0.;
+                  for (unsigned int k = 0; k < dim; ++k)
+                    g += 2. * E_star[q][p * dim + k]
+                         * grad_E_star[q][p * dim + k][d];
+                  values[q][p * dim + d] = g;
                 }
-            cell->get_dof_indices(dofs);
-            field_constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
-          }
-      rhs.compress(VectorOperation::add);
-
-      const double rhs_norm = rhs.l2_norm();
-      if (rhs_norm > 0.)
-        {
-          SolverControl                        control(1000, 1e-13 * rhs_norm);
-          TrilinosWrappers::PreconditionJacobi jacobi;
-          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-          jacobi.initialize(field_mass_matrix);
-          try
-            {
-              cg.solve(field_mass_matrix, x, rhs, jacobi);
-            }
-          catch (const SolverControl::NoConvergence &e)
-            {
-              throw SolverFailure(section
-                                  + ": the L2 projection of E did "
-                                    "not converge");
-            }
-        }
-      field_constraints.distribute(x);
-      field = x;
+        },
+        field_energy_gradient);
     }
 
 
@@ -792,15 +865,15 @@ namespace ifem
 
     namespace
     {
-      /** Fills the field value from phi's and E*'s values and gradients
-          ([part] and [part * dim + d]). */
+      /** The field value from phi's values and gradients ([part]), E* and
+          G* ([part * dim + d]). */
       template <int dim>
       FieldValue<dim>
       field_value(const unsigned int                 n_parts,
                   const std::vector<double>         &phi,
                   const std::vector<Tensor<1, dim>> &grad_phi,
-                  const std::vector<double>         &E_star,
-                  const std::vector<Tensor<1, dim>> &grad_E_star)
+                  const Vector<double>              &E_star,
+                  const Vector<double>              &G_star)
       {
         FieldValue<dim> v;
         v.phi_re = phi[0];
@@ -810,13 +883,20 @@ namespace ifem
             v.phi_im = phi[1];
             v.E_im   = -grad_phi[1];
           }
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            v.E_star_re[d] = E_star[d];
+            if (n_parts == 2)
+              v.E_star_im[d] = E_star[dim + d];
+          }
         // |E_rms|^2 = f sum_p |E*_p|^2, f = 1/2 for amplitude phasors.
         const double factor = n_parts == 2 ? 0.5 : 1.;
-        for (unsigned int c = 0; c < n_parts * dim; ++c)
-          {
-            v.E2_rms += factor * E_star[c] * E_star[c];
-            v.grad_E2_rms += factor * 2. * E_star[c] * grad_E_star[c];
-          }
+        for (unsigned int p = 0; p < n_parts; ++p)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              v.E2_rms += factor * E_star[p * dim + d] * E_star[p * dim + d];
+              v.grad_E2_rms[d] += factor * G_star[p * dim + d];
+            }
         return v;
       }
     } // namespace
@@ -827,7 +907,7 @@ namespace ifem
     {
       /** A FieldValue as the flat tensor RemotePointEvaluation sends. */
       template <int dim>
-      constexpr int packed_size = 3 + 3 * dim;
+      constexpr int packed_size = 3 + 5 * dim;
 
       template <int dim>
       Tensor<1, packed_size<dim>>
@@ -842,6 +922,8 @@ namespace ifem
             t[3 + d]           = v.E_re[d];
             t[3 + dim + d]     = v.E_im[d];
             t[3 + 2 * dim + d] = v.grad_E2_rms[d];
+            t[3 + 3 * dim + d] = v.E_star_re[d];
+            t[3 + 4 * dim + d] = v.E_star_im[d];
           }
         return t;
       }
@@ -859,6 +941,8 @@ namespace ifem
             v.E_re[d]        = t[3 + d];
             v.E_im[d]        = t[3 + dim + d];
             v.grad_E2_rms[d] = t[3 + 2 * dim + d];
+            v.E_star_re[d]   = t[3 + 3 * dim + d];
+            v.E_star_im[d]   = t[3 + 4 * dim + d];
           }
         return v;
       }
@@ -944,7 +1028,7 @@ namespace ifem
       FEValues<dim> fe_values_field(mapping,
                                     fe_field,
                                     quadrature,
-                                    update_values | update_gradients);
+                                    update_values);
       fe_values.reinit(dof_cell(cell, dof_handler));
       fe_values_field.reinit(dof_cell(cell, field_dof_handler));
 
@@ -954,13 +1038,11 @@ namespace ifem
         nq,
         std::vector<Tensor<1, dim>>(n_parts));
       std::vector<Vector<double>> E_star(nq, Vector<double>(n_parts * dim));
-      std::vector<std::vector<Tensor<1, dim>>> grad_E_star(
-        nq,
-        std::vector<Tensor<1, dim>>(n_parts * dim));
+      std::vector<Vector<double>> G_star(nq, Vector<double>(n_parts * dim));
       fe_values.get_function_values(solution, phi);
       fe_values.get_function_gradients(solution, grad_phi);
       fe_values_field.get_function_values(field, E_star);
-      fe_values_field.get_function_gradients(field, grad_E_star);
+      fe_values_field.get_function_values(field_energy_gradient, G_star);
 
       std::vector<FieldValue<dim>> values(nq);
       for (unsigned int q = 0; q < nq; ++q)
@@ -968,8 +1050,8 @@ namespace ifem
           = field_value(n_parts,
                         std::vector<double>(phi[q].begin(), phi[q].end()),
                         grad_phi[q],
-                        std::vector<double>(E_star[q].begin(), E_star[q].end()),
-                        grad_E_star[q]);
+                        E_star[q],
+                        G_star[q]);
       return values;
     }
 

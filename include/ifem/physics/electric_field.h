@@ -118,15 +118,20 @@ namespace ifem
     /**
      * The electric field at one point. The phasor convention is
      * phi(x, t) = Re{(phi_re + j phi_im)(x) e^{j omega t}} with amplitude
-     * (peak) phasors, so
-     * |E_rms|^2 = (|E_re|^2 + |E_im|^2) / 2 in AC and |E|^2 in DC. In DC
-     * the imaginary parts are zero.
+     * (peak) phasors, so |E_rms|^2 = (|E_re|^2 + |E_im|^2) / 2 in AC and
+     * |E|^2 in DC. In DC the imaginary parts are zero.
      */
     template <int dim>
     struct FieldValue
     {
-      double         phi_re = 0., phi_im = 0.;
+      double phi_re = 0., phi_im = 0.;
+      /** -grad phi of the discrete potential (discontinuous across cells,
+          first order at a point). */
       Tensor<1, dim> E_re, E_im;
+      /** The recovered field E* (continuous, second order on smooth
+          meshes): the one for force terms. */
+      Tensor<1, dim> E_star_re, E_star_im;
+      /** |E_rms|^2 of E* and its gradient. */
       double         E2_rms = 0.;
       Tensor<1, dim> grad_E2_rms;
     };
@@ -138,10 +143,13 @@ namespace ifem
      * assembled as div((sigma + j omega eps) grad phi) = 0, which is
      * j omega times the eps* form and well scaled as omega -> 0.
      *
-     * E = -grad phi is the gradient of the discrete potential. |E_rms|^2 and
-     * its gradient come from the recovered field E*, the L2 projection of
-     * -grad phi onto the continuous FE_Q(p)^dim (per part), so that the
-     * gradient of |E_rms|^2 = 2 (grad E*)^T E* exists for Q1.
+     * E = -grad phi is the gradient of the discrete potential, discontinuous
+     * across cells. The recovered field E* is its L2 projection onto the
+     * continuous FE_Q(p)^dim (per part), |E_rms|^2 is taken of E*, and its
+     * gradient is the L2 projection G* of the cell-wise grad |E*|^2 =
+     * 2 (grad E*)^T E*: one projection per derivative keeps each of them
+     * close to second order on smooth meshes, where the cell-wise
+     * derivatives of a Q1 field are first order at a point.
      *
      * The mesh is watched: after refinement or repartitioning the next
      * solve() sets the system up again.
@@ -299,7 +307,10 @@ namespace ifem
       DoFHandler<dim>                field_dof_handler;
       AffineConstraints<double>      field_constraints;
       TrilinosWrappers::SparseMatrix field_mass_matrix;
-      TrilinosWrappers::MPI::Vector  field;
+      /** E*, component p * dim + d for part p (Re, Im). */
+      TrilinosWrappers::MPI::Vector field;
+      /** G*_p, the projection of grad |E*_p|^2, in the same layout. */
+      TrilinosWrappers::MPI::Vector field_energy_gradient;
 
       std::unique_ptr<DataPostprocessor<dim>> postprocessor;
 
