@@ -311,6 +311,10 @@ namespace ifem
       connections.emplace_back(
         signals.post_distributed_repartition.connect(changed));
       connections.emplace_back(signals.post_distributed_load.connect(changed));
+
+      // Before any work; solve() checks again with the boundary functions.
+      if (!parameters.electrodes.empty())
+        check_boundary_ids();
     }
 
 

@@ -3,3 +3,8 @@
 ifem_add_test(NAME physics_potential_manufactured SOURCE potential_manufactured.cc COMPONENTS base physics)
 ifem_add_test(NAME physics_potential_capacitor SOURCE potential_capacitor.cc COMPONENTS base physics NUMDIFF_REL 1e-6)
 ifem_add_test(NAME physics_potential_capacitor SOURCE potential_capacitor.cc COMPONENTS base physics MPI 2 NUMDIFF_REL 1e-6)
+ifem_add_test(NAME physics_potential_ac_limit SOURCE potential_ac_limit.cc COMPONENTS base physics)
+ifem_add_test(NAME physics_clausius_mossotti SOURCE clausius_mossotti.cc COMPONENTS base physics)
+# Bad input names the entry (the electrode check is collective).
+ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_input.cc COMPONENTS base physics)
+ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_input.cc COMPONENTS base physics MPI 2)

@@ -164,7 +164,9 @@ namespace ifem
 
       /**
        * Keeps references to @p triangulation and @p mapping, which must
-       * outlive this object. Nothing is solved yet.
+       * outlive this object. Nothing is solved yet. Collective: throws
+       * InputError naming `Electric field/Electrodes` if an electrode's
+       * boundary id is not on the mesh.
        */
       ElectricField(const Triangulation<dim>      &triangulation,
                     const Mapping<dim>            &mapping,
