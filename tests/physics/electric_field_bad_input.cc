@@ -2,7 +2,8 @@
 // entry: an electrode id that is not on the mesh (collective, checked by
 // solve()), negative conductivity or permittivity, AC with Frequency 0, a
 // malformed, repeated or phased (DC) electrode, no electrode at all, a
-// point outside the mesh.
+// point outside the mesh. Also the Re-solve interval's steps and a valid AC
+// field (uniform medium: phi = V e^{j 30 deg} (1 - x)).
 #include <ifem/base/exceptions.h>
 #include <ifem/physics/electric_field.h>
 
@@ -100,6 +101,17 @@ main(int argc, char **argv)
           field.evaluate({Point<2>(0.5, 0.5), Point<2>(1.5, 0.5)});
         },
         {"Electric field", "(1.5, 0.5)", "outside the mesh"});
+
+      const auto every_3
+        = physics_tests::field_parameters("set Re-solve interval = 3");
+      const auto once = physics_tests::field_parameters("");
+      ifem_tests::check("Re-solve interval = 3: steps 0, 3, 6",
+                        every_3.resolve_due(0) && !every_3.resolve_due(1)
+                          && !every_3.resolve_due(2) && every_3.resolve_due(3)
+                          && every_3.resolve_due(6));
+      ifem_tests::check("Re-solve interval = 0: step 0 only",
+                        once.resolve_due(0) && !once.resolve_due(1)
+                          && !once.resolve_due(3));
 
       // The same entries without the fault run.
       ElectricField<2> field(*tria,

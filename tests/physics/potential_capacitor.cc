@@ -148,7 +148,8 @@ run(const unsigned int  refinements,
                           0.,
                           1e-10);
 
-  const std::string pvtu = field.write_output(".", "capacitor");
+  const std::string pvtu
+    = field.write_output(".", "capacitor_q" + std::to_string(degree));
   if (physics_tests::is_root())
     ifem_tests::check("wrote " + pvtu, std::ifstream(pvtu).good());
 

@@ -101,8 +101,9 @@ namespace ifem
 
       /**
        * Reads the entries; throws InputError naming `Electric field/entry`
-       * for a negative conductivity or permittivity, an AC frequency of 0,
-       * a malformed or repeated electrode, or a phase in DC.
+       * for a negative conductivity, permittivity or frequency, an AC
+       * frequency of 0, a zero conductivity in DC, a malformed or repeated
+       * electrode, or a phase in DC.
        */
       void
       parse_parameters(ParameterHandler &prm);
@@ -118,8 +119,9 @@ namespace ifem
     /**
      * The electric field at one point. The phasor convention is
      * phi(x, t) = Re{(phi_re + j phi_im)(x) e^{j omega t}} with amplitude
-     * (peak) phasors, so |E_rms|^2 = (|E_re|^2 + |E_im|^2) / 2 in AC and
-     * |E|^2 in DC. In DC the imaginary parts are zero.
+     * (peak) phasors, so |E_rms|^2 = (|E*_re|^2 + |E*_im|^2) / 2 (the time
+     * average of |E*(t)|^2) in AC and |E*|^2 in DC. In DC the imaginary
+     * parts are zero.
      */
     template <int dim>
     struct FieldValue
