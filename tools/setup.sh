@@ -9,8 +9,10 @@ cd "$(dirname "$0")/.."
 # libblas.so.3): MUMPS's multifrontal factorization lives on BLAS-3 and is
 # ~10x faster with it (FSI1 with the implicit coupling). Serial, because the
 # ranks already use the cores.
+# python3-matplotlib and python3-vtk9: the plots and pictures of tools/.
 packages=(build-essential cmake libdeal.ii-dev libeigen3-dev numdiff
-          openmpi-bin ccache python3 libopenblas0-serial)
+          openmpi-bin ccache python3 libopenblas0-serial
+          python3-matplotlib python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" \
