@@ -21,20 +21,9 @@ namespace ifem
     {
       NavierStokesParameters::declare_parameters(prm);
       OutputParameters::declare_parameters(prm, "output-fluid");
-      prm.enter_subsection("Output");
-      prm.declare_entry("Checkpoint interval",
-                        "0",
-                        Patterns::Integer(0),
-                        "Write a checkpoint (Output directory/checkpoint.*: "
-                        "mesh, solution, the old solutions of BDF2, time and "
-                        "step) every n-th time step; 0: never.");
-      prm.declare_entry("Restart",
-                        "false",
-                        Patterns::Bool(),
-                        "Continue from the checkpoint in the Output "
-                        "directory: statistics.csv is kept up to the "
-                        "checkpoint's step and appended from there on.");
-      prm.leave_subsection();
+      CheckpointParameters::declare_parameters(
+        prm,
+        "mesh, solution, the old solutions of BDF2, time and step");
       Monitors<dim>::declare_parameters(prm);
     }
 
@@ -44,11 +33,9 @@ namespace ifem
     {
       params.parse_parameters(prm, dim);
       output.parse_parameters(prm);
-      prm.enter_subsection("Output");
-      checkpoint_interval = prm.get_integer("Checkpoint interval");
-      restart             = prm.get_bool("Restart");
-      prm.leave_subsection();
-      if ((restart || checkpoint_interval > 0) && params.time.is_steady())
+      checkpointing.parse_parameters(prm);
+      if ((checkpointing.restart || checkpointing.interval > 0)
+          && params.time.is_steady())
         throw InputError("Output/Restart and Output/Checkpoint interval need "
                          "a transient Time stepping/Scheme (bdf1 or bdf2)");
       monitors = std::make_unique<Monitors<dim>>();
@@ -110,7 +97,7 @@ namespace ifem
       PVDRecord         record(output.file("solution.pvd"));
       const std::string checkpoint = output.file("checkpoint");
 
-      if (restart)
+      if (checkpointing.restart)
         {
           // The fluid alone may continue with another Time step (variable-
           // step BDF2 across the change): a limit cycle reached at one dt
@@ -182,7 +169,7 @@ namespace ifem
           // By time, not by a step count: a restart may change dt.
           const double end_time = params.time.end_time;
           const double eps      = 1e-8 * params.time.dt;
-          if (output.interval > 0 && !restart)
+          if (output.interval > 0 && !checkpointing.restart)
             write_fields(0);
           while (ns->time() < end_time - eps)
             {
@@ -202,7 +189,8 @@ namespace ifem
               if ((output.interval > 0 && step % output.interval == 0)
                   || (output.interval == 0 && ns->time() >= end_time - eps))
                 write_fields(step);
-              if (checkpoint_interval > 0 && step % checkpoint_interval == 0)
+              if (checkpointing.interval > 0
+                  && step % checkpointing.interval == 0)
                 ns->save(checkpoint);
             }
         }

@@ -371,7 +371,7 @@ namespace ifem
       fluid_record = std::make_unique<PVDRecord>(output.file("solution.pvd"));
 
       const std::string checkpoint = output.file("checkpoint");
-      if (params.restart)
+      if (params.checkpoint.restart)
         {
           ns->load(checkpoint);
           // the field files written so far stay in the fluid's series
@@ -392,11 +392,11 @@ namespace ifem
         }
       monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
       setup_solids();
-      if (!params.restart)
+      if (!params.checkpoint.restart)
         base_level = ns->get_triangulation().n_global_levels() - 1;
       if (params.wall_stiffness > 0)
         add_wall_repulsion();
-      if (params.refinement_levels > 0 && !params.restart)
+      if (params.refinement_levels > 0 && !params.checkpoint.restart)
         {
           // one level per pass; the initial condition is set again on the
           // refined mesh (it may not be representable on the coarse one)
@@ -425,7 +425,7 @@ namespace ifem
           s.force.assign(s.v.size(), Tensor<1, dim>());
           s.power_solid = s.power_fluid = 0;
         }
-      if (params.restart)
+      if (params.checkpoint.restart)
         {
           load_solids(checkpoint + ".fsi");
           time_derivative = ns->get_time_derivative();
@@ -445,7 +445,7 @@ namespace ifem
                     << coupling_scheme_name(params.scheme) << " coupling"
                     << std::endl;
         }
-      if (params.restart)
+      if (params.checkpoint.restart)
         {
           if (Utilities::MPI::this_mpi_process(comm) == 0)
             std::cout << "restart from '" << checkpoint << "' at step "
@@ -518,8 +518,8 @@ namespace ifem
           && ((output.interval > 0 && step % output.interval == 0)
               || (output.interval == 0 && step == n_steps)))
         write_output();
-      if (params.checkpoint_interval > 0
-          && step % params.checkpoint_interval == 0)
+      if (params.checkpoint.interval > 0
+          && step % params.checkpoint.interval == 0)
         save_checkpoint();
     }
 

@@ -75,22 +75,10 @@ namespace ifem
     void
     FSIParameters::declare_parameters(ParameterHandler &prm)
     {
-      prm.enter_subsection("Output");
-      prm.declare_entry("Checkpoint interval",
-                        "0",
-                        Patterns::Integer(0),
-                        "Write a checkpoint (Output directory/checkpoint.*: "
-                        "the fluid's mesh and solutions, and in "
-                        "checkpoint.fsi every solid's displacement, "
-                        "velocities and the statistics row count) every "
-                        "n-th time step; 0: never.");
-      prm.declare_entry("Restart",
-                        "false",
-                        Patterns::Bool(),
-                        "Continue from the checkpoint in the Output "
-                        "directory: statistics.csv is kept up to the "
-                        "checkpoint's step and appended from there on.");
-      prm.leave_subsection();
+      CheckpointParameters::declare_parameters(
+        prm,
+        "the fluid's mesh and solutions, and in checkpoint.fsi every solid's "
+        "displacement, velocities and the statistics row count");
 
       prm.enter_subsection("FSI");
       prm.declare_entry("Solids",
@@ -209,10 +197,7 @@ namespace ifem
     FSIParameters::parse_parameters(ParameterHandler  &prm,
                                     const unsigned int dim)
     {
-      prm.enter_subsection("Output");
-      checkpoint_interval = prm.get_integer("Checkpoint interval");
-      restart             = prm.get_bool("Restart");
-      prm.leave_subsection();
+      checkpoint.parse_parameters(prm);
 
       prm.enter_subsection("FSI");
       solids            = split_names(prm.get("Solids"));

@@ -8,6 +8,7 @@
 #ifndef ifem_fluid_fluid_problem_h
 #define ifem_fluid_fluid_problem_h
 
+#include <ifem/base/checkpoint_parameters.h>
 #include <ifem/base/parameters.h>
 #include <ifem/base/time_stepping.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -61,8 +62,7 @@ namespace ifem
       std::unique_ptr<Monitors<dim>>     monitors;
       std::unique_ptr<Statistics>        statistics;
       /** `Output/Checkpoint interval` and `Output/Restart`. */
-      unsigned int checkpoint_interval = 0;
-      bool         restart             = false;
+      CheckpointParameters checkpointing;
     };
   } // namespace fluid
 } // namespace ifem

@@ -8,6 +8,8 @@
 #ifndef ifem_fsi_parameters_h
 #define ifem_fsi_parameters_h
 
+#include <ifem/base/checkpoint_parameters.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
@@ -96,9 +98,8 @@ namespace ifem
       double       refinement_band     = 2;
       /** `FSI/Wall repulsion stiffness` and `distance` (0: off / auto). */
       double wall_stiffness = 0, wall_distance = 0;
-      /** `Output/Checkpoint interval` (0: none) and `Output/Restart`. */
-      unsigned int checkpoint_interval = 0;
-      bool         restart             = false;
+      /** `Output/Checkpoint interval` and `Output/Restart`. */
+      CheckpointParameters checkpoint;
 
       /** Declares `FSI` and the two checkpoint entries of `Output`. */
       static void
