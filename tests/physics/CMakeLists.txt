@@ -8,3 +8,7 @@ ifem_add_test(NAME physics_clausius_mossotti SOURCE clausius_mossotti.cc COMPONE
 # Bad input names the entry (the electrode check is collective).
 ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_input.cc COMPONENTS base physics)
 ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_input.cc COMPONENTS base physics MPI 2)
+# The surface pair potentials: -dPhi_h/dx by central differences, zero
+# total force and torque, the flat-gap closed form, bad input
+# (doc/physics.md).
+ifem_add_test(NAME physics_surface_potentials SOURCE surface_potentials.cc COMPONENTS base solid physics)

@@ -14,6 +14,7 @@
 #include <ifem/base/time_stepping.h>
 #include <ifem/solid/materials.h>
 #include <ifem/solid/solid_parameters.h>
+#include <ifem/solid/surface_quadrature.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/function.h>
@@ -351,6 +352,17 @@ namespace ifem
        */
       std::vector<Tensor<1, dim>>
       surface_load_nodal_forces(const double time) const;
+
+      /**
+       * The Gauss points (the rule of the surface loads) of every boundary
+       * face at the current displacement: positions, unit outward normals
+       * (Nanson: F^-T N normalized), the reference area weights and the
+       * shape values that map point forces to nodal forces. Over all
+       * boundary faces on every rank, in the order of the active cells and
+       * their faces (no communication).
+       */
+      SurfaceQuadrature<dim>
+      surface_quadrature() const;
       /** @} */
 
       /** The displacement at the reference point @p p (any rank). */

@@ -1,0 +1,214 @@
+/**
+ * @file
+ * Force terms that see every solid at once (pair potentials between
+ * surfaces, bonds, walls), selected by name in `Interactions/Terms`
+ * (doc/physics.md), and their registry.
+ */
+#ifndef ifem_physics_interaction_term_h
+#define ifem_physics_interaction_term_h
+
+#include <ifem/solid/surface_quadrature.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ifem
+{
+  namespace physics
+  {
+    using namespace dealii;
+
+    /**
+     * A read-only view of one solid at the time the forces are evaluated:
+     * its current node positions and velocities (node order of
+     * solid::Solid::reference_positions()) and its surface quadrature
+     * (solid::Solid::surface_quadrature()).
+     */
+    template <int dim>
+    struct SolidView
+    {
+      const std::string                   &name;
+      const std::vector<Point<dim>>       &positions;
+      const std::vector<Tensor<1, dim>>   &velocities;
+      const solid::SurfaceQuadrature<dim> &surface;
+    };
+
+    /**
+     * A force term on all solids. The FSI driver calls
+     * add_nodal_forces() once per force evaluation (at the current
+     * iterate of a sub-iterated step) and adds the forces to f_ext of
+     * Eq. 13a in every coupling scheme; end_time_step() once per accepted
+     * time step; save() and load() with its checkpoint. Implementations
+     * must give the same result on every rank (the views are identical on
+     * all ranks).
+     */
+    template <int dim>
+    class InteractionTerm
+    {
+    public:
+      virtual ~InteractionTerm() = default;
+
+      /** The name it is registered under. */
+      virtual std::string
+      name() const = 0;
+
+      /**
+       * Adds the nodal forces on every solid into @p forces (forces[s][a]
+       * for node a of solid s, sized by the caller, zero or holding other
+       * terms' forces) and returns the term's energy Phi_h at this
+       * configuration (0 if has_energy() is false). Where there is an
+       * energy, the forces are exactly -dPhi_h/dx_a.
+       */
+      virtual double
+      add_nodal_forces(
+        const std::vector<SolidView<dim>>        &solids,
+        const double                              time,
+        std::vector<std::vector<Tensor<1, dim>>> &forces) const = 0;
+
+      /** Whether add_nodal_forces() returns an energy. */
+      virtual bool
+      has_energy() const
+      {
+        return false;
+      }
+
+      /**
+       * Advances the term's state (bonds, activation, random numbers) at
+       * the end of an accepted time step with the solids at t^{n+1}; never
+       * inside sub-iterations or Newton iterations.
+       */
+      virtual void
+      end_time_step(const std::vector<SolidView<dim>> &solids,
+                    const double                       time)
+      {
+        (void)solids;
+        (void)time;
+      }
+
+      /** Writes the term's state as whitespace-separated text. */
+      virtual void
+      save(std::ostream &out) const
+      {
+        (void)out;
+      }
+
+      /** Reads what save() wrote; throws InputError if it does not fit. */
+      virtual void
+      load(std::istream &in)
+      {
+        (void)in;
+      }
+    };
+
+    /**
+     * The force terms `Interactions/Terms` can name. A term registers
+     * itself with IFEM_REGISTER_FORCE_TERM in its .cc file.
+     */
+    struct ForceTermRegistry
+    {
+      struct Entry
+      {
+        std::string name;
+        std::string description;
+        /** Declares the term's entries in its subsection (entered). */
+        std::function<void(ParameterHandler &)> declare_parameters;
+        /**
+         * Creates the term from its subsection (entered) and the names of
+         * the solids (`FSI/Solids`).
+         */
+        std::function<
+          std::unique_ptr<InteractionTerm<2>>(ParameterHandler &,
+                                              const std::vector<std::string> &)>
+          create_2d;
+        std::function<
+          std::unique_ptr<InteractionTerm<3>>(ParameterHandler &,
+                                              const std::vector<std::string> &)>
+          create_3d;
+      };
+
+      static std::vector<Entry> &
+      entries();
+
+      /** The entry called @p name, or null. */
+      static const Entry *
+      find(const std::string &name);
+
+      /** "lennard-jones, morse, ...": the names, for messages. */
+      static std::string
+      names();
+
+      static bool
+      add(Entry entry);
+    };
+
+    /**
+     * `subsection Interactions`: `Terms` (a comma-separated list of
+     * registered names) and one subsection per listed term (named as the
+     * term) with its entries. Only the listed terms' subsections are
+     * declared, so an entry of a term that is not listed is refused.
+     */
+    struct InteractionParameters
+    {
+      /** The names in `Interactions/Terms`, in order. */
+      std::vector<std::string> terms;
+
+      /**
+       * Declares `Interactions/Terms` and the subsections of the terms it
+       * lists in @p prm_text (the parameter file); InputError naming
+       * `Interactions/Terms` for a name that is not registered.
+       */
+      static void
+      declare_parameters(ParameterHandler &prm, const std::string &prm_text);
+
+      /** Reads `Terms`; InputError for an unknown or repeated name. */
+      void
+      parse_parameters(ParameterHandler &prm);
+
+      /**
+       * Creates the listed terms from their subsections, for the solids
+       * @p solid_names; InputError naming the entry at fault.
+       */
+      template <int dim>
+      std::vector<std::unique_ptr<InteractionTerm<dim>>>
+      create_terms(ParameterHandler               &prm,
+                   const std::vector<std::string> &solid_names) const;
+    };
+  } // namespace physics
+} // namespace ifem
+
+/**
+ * Registers the class template CLASS<dim> as the force term NAME. CLASS
+ * has a static declare_parameters(ParameterHandler &) and a constructor
+ * CLASS(ParameterHandler &, const std::vector<std::string> &solid_names)
+ * that reads its subsection (entered by the caller).
+ */
+#define IFEM_REGISTER_FORCE_TERM(NAME, DESCRIPTION, CLASS)           \
+  namespace                                                          \
+  {                                                                  \
+    const bool ifem_registered_force_term_##CLASS                    \
+      = ::ifem::physics::ForceTermRegistry::add(                     \
+        {NAME,                                                       \
+         DESCRIPTION,                                                \
+         [](::dealii::ParameterHandler &prm) {                       \
+           CLASS<2>::declare_parameters(prm);                        \
+         },                                                          \
+         [](::dealii::ParameterHandler     &prm,                     \
+            const std::vector<std::string> &names)                   \
+           -> std::unique_ptr<::ifem::physics::InteractionTerm<2>> { \
+           return std::make_unique<CLASS<2>>(prm, names);            \
+         },                                                          \
+         [](::dealii::ParameterHandler     &prm,                     \
+            const std::vector<std::string> &names)                   \
+           -> std::unique_ptr<::ifem::physics::InteractionTerm<3>> { \
+           return std::make_unique<CLASS<3>>(prm, names);            \
+         }});                                                        \
+  }
+
+#endif

@@ -1,0 +1,397 @@
+// Surface pair potentials (morse, lennard-jones, spring) between the
+// surface quadrature points of two solids, neighbours found with an rtree.
+
+#include <ifem/base/exceptions.h>
+#include <ifem/physics/surface_potentials.h>
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/utilities.h>
+
+#include <deal.II/numerics/rtree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+namespace ifem
+{
+  namespace physics
+  {
+    namespace
+    {
+      std::string
+      entry_name(const std::string &term, const std::string &entry)
+      {
+        return "Interactions/" + term + "/" + entry;
+      }
+
+      /** Whether two faces share a node (their node lists are sorted). */
+      bool
+      share_a_node(const std::vector<unsigned int> &a,
+                   const std::vector<unsigned int> &b)
+      {
+        auto i = a.begin();
+        auto j = b.begin();
+        while (i != a.end() && j != b.end())
+          {
+            if (*i == *j)
+              return true;
+            if (*i < *j)
+              ++i;
+            else
+              ++j;
+          }
+        return false;
+      }
+
+      /** Adds -N_a(xi_p) g_p to the nodes of each point p. */
+      template <int dim>
+      void
+      distribute(const solid::SurfaceQuadrature<dim> &surface,
+                 const std::vector<Tensor<1, dim>>   &g,
+                 std::vector<Tensor<1, dim>>         &forces)
+      {
+        for (unsigned int p = 0; p < surface.size(); ++p)
+          {
+            const auto &nodes = surface.face_nodes[surface.point_face[p]];
+            for (unsigned int k = 0; k < nodes.size(); ++k)
+              forces[nodes[k]] -= surface.shape_values[p][k] * g[p];
+          }
+      }
+    } // namespace
+
+    template <int dim>
+    const std::vector<std::pair<unsigned int, unsigned int>> &
+    SurfacePairPotential<dim>::pairs() const
+    {
+      return solid_pairs;
+    }
+
+    template <int dim>
+    double
+    SurfacePairPotential<dim>::cutoff_radius() const
+    {
+      return cutoff;
+    }
+
+    template <int dim>
+    void
+    SurfacePairPotential<dim>::declare_common_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Pairs",
+                        "all",
+                        Patterns::Anything(),
+                        "The pairs of solids (names of FSI/Solids) the "
+                        "potential acts between: a comma-separated list "
+                        "A:B, A:A (A:A: self-contact of A's surface), or "
+                        "all (every pair of two different solids).");
+      prm.declare_entry("Cut-off radius",
+                        "0",
+                        Patterns::Double(0.),
+                        "r_c: surface points farther apart do not "
+                        "interact. It must exceed the potential's length "
+                        "(r0, sigma, lambda).");
+    }
+
+    template <int dim>
+    void
+    SurfacePairPotential<dim>::parse_common_parameters(
+      ParameterHandler               &prm,
+      const std::string              &term,
+      const std::vector<std::string> &solid_names)
+    {
+      cutoff                  = prm.get_double("Cut-off radius");
+      const std::string list  = Utilities::trim(prm.get("Pairs"));
+      const std::string entry = entry_name(term, "Pairs");
+      solid_pairs.clear();
+      if (list == "all")
+        {
+          for (unsigned int a = 0; a < solid_names.size(); ++a)
+            for (unsigned int b = a + 1; b < solid_names.size(); ++b)
+              solid_pairs.emplace_back(a, b);
+          return;
+        }
+      const auto index_of = [&](const std::string &name) {
+        const auto it = std::find(solid_names.begin(), solid_names.end(), name);
+        if (it == solid_names.end())
+          throw InputError(entry + ": '" + name + "' is not one of FSI/Solids");
+        return static_cast<unsigned int>(it - solid_names.begin());
+      };
+      for (const auto &item : Utilities::split_string_list(list, ','))
+        {
+          if (item.empty())
+            continue;
+          const auto ab = Utilities::split_string_list(item, ':');
+          if (ab.size() != 2)
+            throw InputError(entry + ": '" + item
+                             + "' is not a pair A:B of solid names (or "
+                               "write all)");
+          auto pair = std::make_pair(index_of(ab[0]), index_of(ab[1]));
+          if (pair.first > pair.second)
+            std::swap(pair.first, pair.second);
+          if (std::find(solid_pairs.begin(), solid_pairs.end(), pair)
+              != solid_pairs.end())
+            throw InputError(entry + ": the pair '" + item
+                             + "' is named twice");
+          solid_pairs.push_back(pair);
+        }
+      if (solid_pairs.empty())
+        throw InputError(entry + ": names no pair of solids");
+    }
+
+    template <int dim>
+    void
+    SurfacePairPotential<dim>::check_non_negative(const double       x,
+                                                  const std::string &term,
+                                                  const std::string &entry)
+    {
+      if (!(x >= 0))
+        throw InputError(entry_name(term, entry) + " = " + std::to_string(x)
+                         + ": must not be negative");
+    }
+
+    template <int dim>
+    void
+    SurfacePairPotential<dim>::check_cutoff_above(
+      const double       length,
+      const std::string &term,
+      const std::string &entry) const
+    {
+      if (!(cutoff > length))
+        throw InputError(entry_name(term, "Cut-off radius") + " = "
+                         + std::to_string(cutoff) + " must exceed " + entry
+                         + " = " + std::to_string(length));
+    }
+
+    template <int dim>
+    double
+    SurfacePairPotential<dim>::add_nodal_forces(
+      const std::vector<SolidView<dim>>        &solids,
+      const double                              time,
+      std::vector<std::vector<Tensor<1, dim>>> &forces) const
+    {
+      (void)time;
+      namespace bgi        = boost::geometry::index;
+      const double phi_c   = phi(cutoff);
+      const double cutoff2 = cutoff * cutoff;
+      double       energy  = 0;
+      for (const auto &[a, b] : solid_pairs)
+        {
+          const auto &A    = solids[a].surface;
+          const auto &B    = solids[b].surface;
+          const bool  self = a == b;
+          // faces' node lists sorted, for the self pair's neighbour rule
+          std::vector<std::vector<unsigned int>> sorted_nodes;
+          if (self)
+            {
+              sorted_nodes = A.face_nodes;
+              for (auto &n : sorted_nodes)
+                std::sort(n.begin(), n.end());
+            }
+          const auto tree = pack_rtree_of_indices(B.points);
+          // dPhi_h/dx_p on both surfaces
+          std::vector<Tensor<1, dim>> g_a(A.size()), g_b(B.size());
+          std::vector<unsigned int>   near;
+          for (unsigned int p = 0; p < A.size(); ++p)
+            {
+              const Point<dim> &x  = A.points[p];
+              Point<dim>        lo = x, hi = x;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  lo[d] -= cutoff;
+                  hi[d] += cutoff;
+                }
+              near.clear();
+              tree.query(bgi::intersects(BoundingBox<dim>({lo, hi})),
+                         std::back_inserter(near));
+              // a fixed summation order, whatever the tree's
+              std::sort(near.begin(), near.end());
+              for (const unsigned int q : near)
+                {
+                  if (self
+                      && (q <= p
+                          || share_a_node(sorted_nodes[A.point_face[p]],
+                                          sorted_nodes[A.point_face[q]])))
+                    continue;
+                  const Tensor<1, dim> dx = x - B.points[q];
+                  const double         r2 = dx.norm_square();
+                  if (!(r2 < cutoff2) || r2 == 0.)
+                    continue;
+                  const double r = std::sqrt(r2);
+                  const double w = A.weights[p] * B.weights[q];
+                  energy += (phi(r) - phi_c) * w;
+                  const Tensor<1, dim> g = (dphi(r) * w / r) * dx;
+                  g_a[p] += g;
+                  g_b[q] -= g;
+                }
+            }
+          distribute(A, g_a, forces[a]);
+          distribute(B, g_b, forces[b]);
+        }
+      return energy;
+    }
+
+    template <int dim>
+    void
+    MorsePotential<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      SurfacePairPotential<dim>::declare_common_parameters(prm);
+      prm.declare_entry("Surface energy",
+                        "0",
+                        Patterns::Double(),
+                        "D_e: the depth of the well, energy per area "
+                        "squared (phi w_p w_q is an energy).");
+      prm.declare_entry("Zero force length",
+                        "0",
+                        Patterns::Double(),
+                        "r0: the distance of zero force (the well's "
+                        "minimum).");
+      prm.declare_entry("Scaling factor",
+                        "1",
+                        Patterns::Double(),
+                        "beta: the inverse width of the well (1/length).");
+    }
+
+    template <int dim>
+    MorsePotential<dim>::MorsePotential(
+      ParameterHandler               &prm,
+      const std::vector<std::string> &solid_names)
+    {
+      this->parse_common_parameters(prm, "morse", solid_names);
+      D_e  = prm.get_double("Surface energy");
+      r0   = prm.get_double("Zero force length");
+      beta = prm.get_double("Scaling factor");
+      this->check_non_negative(D_e, "morse", "Surface energy");
+      this->check_non_negative(r0, "morse", "Zero force length");
+      if (!(beta > 0))
+        throw InputError("Interactions/morse/Scaling factor = "
+                         + std::to_string(beta) + ": must be positive");
+      this->check_cutoff_above(r0, "morse", "Zero force length");
+    }
+
+    template <int dim>
+    double
+    MorsePotential<dim>::phi(const double r) const
+    {
+      const double e = std::exp(beta * (r0 - r));
+      return D_e * (e * e - 2. * e);
+    }
+
+    template <int dim>
+    double
+    MorsePotential<dim>::dphi(const double r) const
+    {
+      const double e = std::exp(beta * (r0 - r));
+      return -2. * D_e * beta * (e * e - e);
+    }
+
+    template <int dim>
+    void
+    LennardJonesPotential<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      SurfacePairPotential<dim>::declare_common_parameters(prm);
+      prm.declare_entry("Well depth",
+                        "0",
+                        Patterns::Double(),
+                        "epsilon, energy per area squared.");
+      prm.declare_entry("Length",
+                        "0",
+                        Patterns::Double(),
+                        "sigma: phi(sigma) = 0; the minimum is at "
+                        "2^(1/6) sigma.");
+    }
+
+    template <int dim>
+    LennardJonesPotential<dim>::LennardJonesPotential(
+      ParameterHandler               &prm,
+      const std::vector<std::string> &solid_names)
+    {
+      this->parse_common_parameters(prm, "lennard-jones", solid_names);
+      epsilon = prm.get_double("Well depth");
+      sigma   = prm.get_double("Length");
+      this->check_non_negative(epsilon, "lennard-jones", "Well depth");
+      if (!(sigma > 0))
+        throw InputError("Interactions/lennard-jones/Length = "
+                         + std::to_string(sigma) + ": must be positive");
+      this->check_cutoff_above(sigma, "lennard-jones", "Length");
+    }
+
+    template <int dim>
+    double
+    LennardJonesPotential<dim>::phi(const double r) const
+    {
+      const double s6 = std::pow(sigma / r, 6);
+      return 4. * epsilon * (s6 * s6 - s6);
+    }
+
+    template <int dim>
+    double
+    LennardJonesPotential<dim>::dphi(const double r) const
+    {
+      const double s6 = std::pow(sigma / r, 6);
+      return -24. * epsilon * (2. * s6 * s6 - s6) / r;
+    }
+
+    template <int dim>
+    void
+    SpringPotential<dim>::declare_parameters(ParameterHandler &prm)
+    {
+      SurfacePairPotential<dim>::declare_common_parameters(prm);
+      prm.declare_entry("Stiffness",
+                        "0",
+                        Patterns::Double(),
+                        "k, energy per area squared per length squared.");
+      prm.declare_entry("Rest length",
+                        "0",
+                        Patterns::Double(),
+                        "lambda: the distance of zero force.");
+    }
+
+    template <int dim>
+    SpringPotential<dim>::SpringPotential(
+      ParameterHandler               &prm,
+      const std::vector<std::string> &solid_names)
+    {
+      this->parse_common_parameters(prm, "spring", solid_names);
+      stiffness   = prm.get_double("Stiffness");
+      rest_length = prm.get_double("Rest length");
+      this->check_non_negative(stiffness, "spring", "Stiffness");
+      this->check_non_negative(rest_length, "spring", "Rest length");
+      this->check_cutoff_above(rest_length, "spring", "Rest length");
+    }
+
+    template <int dim>
+    double
+    SpringPotential<dim>::phi(const double r) const
+    {
+      return 0.5 * stiffness * (r - rest_length) * (r - rest_length);
+    }
+
+    template <int dim>
+    double
+    SpringPotential<dim>::dphi(const double r) const
+    {
+      return stiffness * (r - rest_length);
+    }
+
+    template class SurfacePairPotential<2>;
+    template class SurfacePairPotential<3>;
+    template class MorsePotential<2>;
+    template class MorsePotential<3>;
+    template class LennardJonesPotential<2>;
+    template class LennardJonesPotential<3>;
+    template class SpringPotential<2>;
+    template class SpringPotential<3>;
+
+    IFEM_REGISTER_FORCE_TERM("morse",
+                             "Morse potential between solid surfaces (Eq. 20)",
+                             MorsePotential)
+    IFEM_REGISTER_FORCE_TERM("lennard-jones",
+                             "Lennard-Jones potential between solid surfaces",
+                             LennardJonesPotential)
+    IFEM_REGISTER_FORCE_TERM("spring",
+                             "linear spring k (r - lambda)^2 / 2 between solid "
+                             "surfaces",
+                             SpringPotential)
+  } // namespace physics
+} // namespace ifem
