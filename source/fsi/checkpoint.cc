@@ -92,6 +92,17 @@ namespace ifem
           out << "end\n"
               << "ranks " << Utilities::MPI::n_mpi_processes(comm) << "\n"
               << "order rank-independent\n";
+          // a block per interaction term with its state
+          if (!interaction_terms.empty())
+            {
+              out << "terms " << interaction_terms.size() << "\n";
+              for (const auto &term : interaction_terms)
+                {
+                  out << "term " << term->name() << "\n";
+                  term->save(out);
+                  out << "\nend_term\n";
+                }
+            }
           AssertThrow(out,
                       ExcMessage("fsi: cannot write " + prefix + ".fsi.tmp"));
         }
@@ -162,6 +173,29 @@ namespace ifem
                     "restart it on "
                   + std::to_string(n_ranks) + " rank(s), not "
                   + std::to_string(Utilities::MPI::n_mpi_processes(comm)));
+      if (!interaction_terms.empty())
+        {
+          unsigned int n_terms = 0;
+          if (!(in >> key >> n_terms) || key != "terms"
+              || n_terms != interaction_terms.size())
+            throw bad("it does not hold the state of the "
+                      + std::to_string(interaction_terms.size())
+                      + " Interactions/Terms");
+          for (const auto &term : interaction_terms)
+            {
+              std::string name;
+              in >> key >> name;
+              if (key != "term" || name != term->name())
+                throw bad("the interaction term '" + name
+                          + "' is not the Interactions/Terms entry '"
+                          + term->name() + "'");
+              term->load(in);
+              in >> key;
+              if (!in || key != "end_term")
+                throw bad("the state of the interaction term '" + term->name()
+                          + "' is incomplete");
+            }
+        }
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
           SolidData         &sd  = *solids[s];

@@ -53,7 +53,8 @@ namespace ifem
                                                     "Output",
                                                     "Monitors",
                                                     "Coupling",
-                                                    "FSI"};
+                                                    "FSI",
+                                                    "Interactions"};
     } // namespace
 
     template <int dim>
@@ -66,6 +67,7 @@ namespace ifem
       fluid::Monitors<dim>::declare_parameters(prm);
       coupling::Transfer<dim>::declare_parameters(prm);
       FSIParameters::declare_parameters(prm);
+      physics::InteractionParameters::declare_parameters(prm, prm_text);
       for (const auto &name : solid_names_in_text(prm_text))
         {
           if (reserved_names.count(name))
@@ -152,6 +154,10 @@ namespace ifem
           coefficient_scale
             = monitors->force_coefficient_scale(fluid_params.density);
         }
+      interaction_params.parse_parameters(prm);
+      interaction_terms
+        = interaction_params.create_terms<dim>(prm, params.solids);
+      interaction_energies.assign(interaction_terms.size(), 0.);
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
     }
 
@@ -225,6 +231,14 @@ namespace ifem
     {
       AssertIndexRange(i, solids.size());
       solids[i]->terms.push_back(std::move(term));
+    }
+
+    template <int dim>
+    double
+    FSIProblem<dim>::interaction_energy(const unsigned int i) const
+    {
+      AssertIndexRange(i, interaction_energies.size());
+      return interaction_energies[i];
     }
 
     template <int dim>
@@ -508,6 +522,7 @@ namespace ifem
         }
       for (unsigned int i = 0; i < solids.size(); ++i)
         solids[i]->v = result.velocities[i];
+      end_interaction_step();
       // the fluid time derivative for the monitors' variational force
       time_derivative = ns->get_time_derivative();
 

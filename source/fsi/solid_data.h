@@ -48,7 +48,9 @@ namespace ifem
       std::vector<Tensor<1, dim>>                           force;
       TrilinosWrappers::MPI::Vector                         spread;
       std::vector<std::unique_ptr<physics::ForceTerm<dim>>> terms;
-      double                                                volume_0 = 0;
+      /** The interaction terms' nodal forces of the last evaluation. */
+      std::vector<Tensor<1, dim>> interaction_force;
+      double                      volume_0 = 0;
       /**
        * The FSI force on the held components of the last force evaluation:
        * the reaction of the support. It is not spread: the support (e.g.

@@ -35,6 +35,7 @@ namespace ifem
     FSIProblem<dim>::explicit_step()
     {
       StepResult result;
+      compute_interaction_forces();
       for (auto &s : solids) // Eq. 13a at x^n with a^n and grad v^n
         compute_fsi_force(*s, lagged_acceleration(*s));
       ns->set_external_force(spread_forces()); // Eq. 13b
@@ -56,6 +57,7 @@ namespace ifem
       StepResult result;
       // Eq. 13a without the excess inertia, which the fluid's mass term
       // carries through the spread excess mass
+      compute_interaction_forces();
       for (auto &s : solids)
         compute_fsi_force(*s, excess_acceleration(*s));
       ns->set_external_force(spread_forces()); // Eq. 13b
@@ -79,6 +81,7 @@ namespace ifem
       StepResult result;
       // Eq. 13a as for semi-implicit, with the elastic force at d^n taken
       // out: the fluid's Newton solve adds it at d^{n+1}(u)
+      compute_interaction_forces();
       for (auto &s : solids)
         {
           compute_fsi_force(*s, excess_acceleration(*s));
@@ -171,6 +174,7 @@ namespace ifem
         {
           result.coupling_iterations = k + 1;
           move_solids(v_k);
+          compute_interaction_forces();
           for (unsigned int i = 0; i < solids.size(); ++i)
             {
               auto                       &s = *solids[i];

@@ -189,6 +189,10 @@ namespace ifem
               st.add_value(coefficient_names[d], coefficient_scale * F[d]);
             }
         }
+      for (unsigned int t = 0; t < interaction_terms.size(); ++t)
+        if (interaction_terms[t]->has_energy())
+          st.add_value(interaction_terms[t]->name() + "_energy",
+                       interaction_energies[t]);
       st.end_row();
 
       if (Utilities::MPI::this_mpi_process(comm) == 0)

@@ -9,6 +9,7 @@
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/fsi/implicit_elasticity.h>
 #include <ifem/physics/force_term.h>
+#include <ifem/physics/interaction_term.h>
 #include <ifem/solid/solid.h>
 
 #include <deal.II/base/mpi.h>
@@ -101,6 +102,12 @@ namespace ifem
           for (const auto &term : s.terms)
             term->add_nodal_forces(state, extra);
         }
+      if (!s.interaction_force.empty())
+        {
+          extra.resize(s.v.size());
+          for (unsigned int n = 0; n < extra.size(); ++n)
+            extra[n] += s.interaction_force[n];
+        }
       TimerOutput::Scope         solid_scope(timer, "solid: FSI force (13a)");
       const solid::FSIForce<dim> f = s.solid->fsi_force(ns->density(),
                                                         ns->viscosity(),
@@ -121,6 +128,64 @@ namespace ifem
               s.support_force[d] += s.force[n][d];
               s.force[n][d] = 0.;
             }
+    }
+
+    namespace
+    {
+      /** What the interaction terms see of the solids, and its storage. */
+      template <int dim>
+      struct SolidViews
+      {
+        std::vector<solid::SurfaceQuadrature<dim>> surfaces;
+        std::vector<std::vector<Point<dim>>>       positions;
+        std::vector<std::vector<Tensor<1, dim>>>   velocities;
+        std::vector<physics::SolidView<dim>>       views;
+
+        template <typename SolidDataList>
+        explicit SolidViews(const SolidDataList &solids)
+        {
+          for (const auto &s : solids)
+            {
+              surfaces.push_back(s->solid->surface_quadrature());
+              positions.push_back(s->solid->current_positions());
+              velocities.push_back(s->solid->nodal_velocities());
+            }
+          for (unsigned int i = 0; i < solids.size(); ++i)
+            views.push_back(
+              {solids[i]->name, positions[i], velocities[i], surfaces[i]});
+        }
+      };
+    } // namespace
+
+    template <int dim>
+    void
+    FSIProblem<dim>::compute_interaction_forces()
+    {
+      if (interaction_terms.empty())
+        return;
+      TimerOutput::Scope    scope(timer, "physics: interaction terms");
+      const SolidViews<dim> views(solids);
+      std::vector<std::vector<Tensor<1, dim>>> forces;
+      for (const auto &s : solids)
+        forces.emplace_back(s->solid->n_nodes());
+      for (unsigned int t = 0; t < interaction_terms.size(); ++t)
+        interaction_energies[t]
+          = interaction_terms[t]->add_nodal_forces(views.views,
+                                                   ns->time(),
+                                                   forces);
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        solids[i]->interaction_force = std::move(forces[i]);
+    }
+
+    template <int dim>
+    void
+    FSIProblem<dim>::end_interaction_step()
+    {
+      if (interaction_terms.empty())
+        return;
+      const SolidViews<dim> views(solids);
+      for (auto &term : interaction_terms)
+        term->end_time_step(views.views, ns->time());
     }
 
     template <int dim>

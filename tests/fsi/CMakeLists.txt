@@ -7,6 +7,11 @@ endforeach()
 # Momentum of fluid + solid in a periodic box: zero while a deformed disc
 # relaxes, (rho_s - rho_f) V0 g t under gravity.
 ifem_add_test(NAME fsi_momentum SOURCE momentum.cc COMPONENTS fsi)
+# Interactions/Terms in every coupling scheme: two discs under a Morse
+# attraction approach as mirror images; a counting term is evaluated once
+# per coupling iteration, ends each step once and is restored from a
+# checkpoint.
+ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi)
 # The disc-in-cavity scene, coarse, 20 steps: regression against the stored
 # output; 1 and 2 ranks compare with the same file.
 foreach(_np 1 2)

@@ -13,6 +13,7 @@
 #include <ifem/coupling/parameters.h>
 #include <ifem/fluid/parameters.h>
 #include <ifem/fsi/parameters.h>
+#include <ifem/physics/interaction_term.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/index_set.h>
@@ -82,6 +83,11 @@ namespace ifem
      *   velocity` (blow-up guard), and the sub-iteration controls
      *   (FSIParameters).
      *
+     * `Interactions`: the force terms between the solids
+     * (physics::InteractionParameters, doc/physics.md), evaluated once per
+     * force evaluation at the solids' current configuration and added to
+     * f_ext of Eq. 13a in every coupling scheme.
+     *
      * statistics.csv: time, step, newton_iterations, linear_iterations,
      * coupling_iterations, wall_time, the fluid monitors, momentum_x/y(/z)
      * (fluid momentum plus the solids' excess momentum), and per solid NAME:
@@ -92,7 +98,9 @@ namespace ifem
      * sum_I f_I|: nonzero only where force lands on Dirichlet DoFs),
      * NAME_power (sum_I f_I . v_I), NAME_power_mismatch (|F . v - sum_I f_I .
      * v_I|), NAME_kinetic_energy, NAME_strain_energy, and the displacements
-     * P_ux, P_uy, (P_uz) of the solid's monitor points P.
+     * P_ux, P_uy, (P_uz) of the solid's monitor points P; per
+     * interaction term with an energy, TERM_energy (Phi_h at the step's
+     * last force evaluation).
      *
      * Failures (a solid leaving the fluid domain, a NaN, a velocity above
      * `Maximum velocity`, an inverted solid element, a fluid Newton
@@ -170,6 +178,12 @@ namespace ifem
       void
       add_force_term(const unsigned int                       i,
                      std::unique_ptr<physics::ForceTerm<dim>> term);
+      /**
+       * Phi_h of interaction term @p i (`Interactions/Terms` order) at the
+       * last force evaluation; 0 for a term without an energy.
+       */
+      double
+      interaction_energy(const unsigned int i) const;
       /** @} */
 
     private:
@@ -224,6 +238,16 @@ namespace ifem
        */
       void
       compute_fsi_force(SolidData &s, const std::vector<Tensor<1, dim>> &acc);
+      /**
+       * The interaction terms' nodal forces on every solid at the solids'
+       * current configuration (into s.interaction_force, which
+       * compute_fsi_force() adds to f_ext) and their energies.
+       */
+      void
+      compute_interaction_forces();
+      /** The interaction terms' end_time_step() at the accepted x^{n+1}. */
+      void
+      end_interaction_step();
       /** Eq. 13b: spreads all solids' forces (into their s.spread). */
       TrilinosWrappers::MPI::Vector
       spread_forces();
@@ -315,12 +339,17 @@ namespace ifem
       MPI_Comm           comm;
       ConditionalOStream pcout;
       /** Wall time of solid, coupling and fluid parts (printed by run()). */
-      mutable TimerOutput           timer;
-      fluid::NavierStokesParameters fluid_params;
-      OutputParameters              output;
-      FSIParameters                 params;
-      coupling::TransferParameters  coupling_params;
-      Tensor<1, dim>                gravity;
+      mutable TimerOutput            timer;
+      fluid::NavierStokesParameters  fluid_params;
+      OutputParameters               output;
+      FSIParameters                  params;
+      coupling::TransferParameters   coupling_params;
+      physics::InteractionParameters interaction_params;
+      /** `Interactions/Terms`, in order, and their last energies. */
+      std::vector<std::unique_ptr<physics::InteractionTerm<dim>>>
+                          interaction_terms;
+      std::vector<double> interaction_energies;
+      Tensor<1, dim>      gravity;
       /** The initial finest level of the fluid mesh. */
       unsigned int base_level = 0;
       /** `FSI/Force solids`: indices of the solids in drag and lift. */
