@@ -144,8 +144,20 @@ namespace ifem
           const ForceTermRegistry::Entry *e = ForceTermRegistry::find(name);
           if (e == nullptr)
             throw unknown_term(name);
+          const InputError undeclared(
+            "Interactions/Terms: the subsection '" + name
+            + "' was not declared (a --set of Interactions/Terms cannot add "
+              "terms; name them in the file)");
           prm.enter_subsection("Interactions");
-          prm.enter_subsection(name);
+          try
+            {
+              prm.enter_subsection(name);
+            }
+          catch (...)
+            {
+              prm.leave_subsection();
+              throw undeclared;
+            }
           try
             {
               if constexpr (dim == 2)
@@ -161,12 +173,10 @@ namespace ifem
             }
           catch (const std::exception &)
             {
+              // an entry the term reads is not declared
               prm.leave_subsection();
               prm.leave_subsection();
-              throw InputError("Interactions/Terms: the subsection '" + name
-                               + "' was not declared (a --set of "
-                                 "Interactions/Terms cannot add terms; name "
-                                 "them in the file)");
+              throw undeclared;
             }
           prm.leave_subsection();
           prm.leave_subsection();

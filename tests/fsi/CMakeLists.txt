@@ -10,8 +10,11 @@ ifem_add_test(NAME fsi_momentum SOURCE momentum.cc COMPONENTS fsi)
 # Interactions/Terms in every coupling scheme: two discs under a Morse
 # attraction approach as mirror images; a counting term is evaluated once
 # per coupling iteration, ends each step once and is restored from a
-# checkpoint.
-ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi)
+# checkpoint; 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi
+    MPI ${_np})
+endforeach()
 # The disc-in-cavity scene, coarse, 20 steps: regression against the stored
 # output; 1 and 2 ranks compare with the same file.
 foreach(_np 1 2)
@@ -87,6 +90,14 @@ foreach(_rho 10 100)
       --moved disc=${_moved_${_rho}})
 endforeach()
 # FSI/Force solids must name solids of FSI/Solids.
+ifem_add_prm_test(NAME fsi_bad_interaction_term
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "Interactions/Terms=moorse"
+  EXPECT_FAILURE "Interactions/Terms: 'moorse' is not a known force term .known: lennard-jones, morse, spring.")
+ifem_add_prm_test(NAME fsi_interaction_term_not_in_file
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "Interactions/Terms=morse"
+  EXPECT_FAILURE "Interactions/Terms: the subsection 'morse' was not declared")
 ifem_add_prm_test(NAME fsi_bad_force_solids
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "FSI/Force solids=flag"
