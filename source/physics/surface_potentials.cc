@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <memory>
+#include <utility>
 
 namespace ifem
 {
@@ -175,6 +177,10 @@ namespace ifem
       const double phi_c   = phi(cutoff);
       const double cutoff2 = cutoff * cutoff;
       double       energy  = 0;
+      // one tree per solid, built when a pair first needs it
+      using Tree = decltype(pack_rtree_of_indices(
+        std::declval<const std::vector<Point<dim>> &>()));
+      std::vector<std::unique_ptr<Tree>> trees(solids.size());
       for (const auto &[a, b] : solid_pairs)
         {
           const auto &A    = solids[a].surface;
@@ -188,7 +194,9 @@ namespace ifem
               for (auto &n : sorted_nodes)
                 std::sort(n.begin(), n.end());
             }
-          const auto tree = pack_rtree_of_indices(B.points);
+          if (!trees[b])
+            trees[b] = std::make_unique<Tree>(pack_rtree_of_indices(B.points));
+          const Tree &tree = *trees[b];
           // dPhi_h/dx_p on both surfaces
           std::vector<Tensor<1, dim>> g_a(A.size()), g_b(B.size());
           std::vector<unsigned int>   near;

@@ -27,7 +27,7 @@ namespace ifem
      * points counts once, and points on the same boundary face or on two
      * faces that share a node are left out (they are neighbours along the
      * surface, not across a gap). The points within r_c are found with an
-     * rtree over each solid's surface points.
+     * rtree over each solid's surface points (one per solid and evaluation).
      *
      * Entries (in the term's subsection): `Pairs` (`A:B, A:A` or `all`,
      * every pair of two different solids) and `Cut-off radius`; the
