@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Compares the statistics.csv files of two trees of runs column by column.
 
     tools/compare_runs.py REFERENCE CANDIDATE [--rel 1e-10] [--abs 1e-14]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """DFG 2D-2: error of cD,max, cL,max and St against wall time.
 
     tools/plot_fluid_dfg.py [-o PNG] [--from T] [--point LABEL=W,E1,E2,E3]
