@@ -11,6 +11,7 @@
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/fsi/implicit_elasticity.h>
+#include <ifem/physics/electric_field.h>
 #include <ifem/physics/force_term.h>
 #include <ifem/physics/wall_repulsion.h>
 #include <ifem/solid/solid.h>
@@ -54,7 +55,8 @@ namespace ifem
                                                     "Monitors",
                                                     "Coupling",
                                                     "FSI",
-                                                    "Interactions"};
+                                                    "Interactions",
+                                                    "Electric field"};
     } // namespace
 
     template <int dim>
@@ -68,6 +70,8 @@ namespace ifem
       coupling::Transfer<dim>::declare_parameters(prm);
       FSIParameters::declare_parameters(prm);
       physics::InteractionParameters::declare_parameters(prm, prm_text);
+      if (has_top_level_subsection(prm_text, "Electric field"))
+        physics::ElectricFieldParameters::declare_parameters(prm);
       for (const auto &name : solid_names_in_text(prm_text))
         {
           if (reserved_names.count(name))
@@ -158,6 +162,7 @@ namespace ifem
       interaction_terms
         = interaction_params.create_terms<dim>(prm, params.solids);
       interaction_energies.assign(interaction_terms.size(), 0.);
+      parse_electric_field_parameters();
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
     }
 
@@ -405,6 +410,7 @@ namespace ifem
           ns->setup();
         }
       monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
+      setup_electric_field();
       setup_solids();
       if (!params.checkpoint.restart)
         base_level = ns->get_triangulation().n_global_levels() - 1;
@@ -485,6 +491,7 @@ namespace ifem
         refine_near_solids(true);
       for (auto &s : solids)
         s->u_start = s->solid->displacement();
+      update_electric_field(step_in_progress);
 
       // The one error boundary of the step: a failing part throws
       // SolverFailure, the solids go back to x^n, and fail() writes the
@@ -616,6 +623,7 @@ namespace ifem
         return;
       TimerOutput::Scope scope(timer, "output");
       ns->write_output(output.directory, step, *fluid_record);
+      write_electric_field(step);
       for (auto &s : solids)
         s->solid->write_output(step, ns->time());
       ++n_output_files;

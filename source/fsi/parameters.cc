@@ -4,6 +4,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <cstring>
+#include <sstream>
 
 namespace ifem
 {
@@ -257,6 +259,31 @@ namespace ifem
       const std::string list = peek.get("Solids");
       peek.leave_subsection();
       return split_names(list);
+    }
+
+    bool
+    has_top_level_subsection(const std::string &text, const std::string &name)
+    {
+      // only nesting depth 0 counts: a solid's own subsection may carry
+      // the same name
+      std::istringstream in(text);
+      std::string        line;
+      int                depth = 0;
+      while (std::getline(in, line))
+        {
+          line = Utilities::trim(line.substr(0, line.find('#')));
+          if (line.rfind("subsection", 0) == 0)
+            {
+              if (depth == 0
+                  && Utilities::trim(line.substr(std::strlen("subsection")))
+                       == name)
+                return true;
+              ++depth;
+            }
+          else if (line == "end")
+            --depth;
+        }
+      return false;
     }
   } // namespace fsi
 } // namespace ifem

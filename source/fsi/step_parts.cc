@@ -151,8 +151,11 @@ namespace ifem
               velocities.push_back(s->solid->nodal_velocities());
             }
           for (unsigned int i = 0; i < solids.size(); ++i)
-            views.push_back(
-              {solids[i]->name, positions[i], velocities[i], surfaces[i]});
+            views.push_back({solids[i]->name,
+                             positions[i],
+                             velocities[i],
+                             surfaces[i],
+                             solids[i]->solid.get()});
         }
       };
     } // namespace

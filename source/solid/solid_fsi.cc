@@ -308,6 +308,51 @@ namespace ifem
     }
 
     template <int dim>
+    std::vector<double>
+    Solid<dim>::quadrature_weights() const
+    {
+      const unsigned int  n_q = quadrature_formula.size();
+      FEValues<dim>       fv(fe, quadrature_formula, update_JxW_values);
+      std::vector<double> w(triangulation.n_active_cells() * n_q);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          for (unsigned int q = 0; q < n_q; ++q)
+            w[cell->active_cell_index() * n_q + q] = fv.JxW(q);
+        }
+      return w;
+    }
+
+    template <int dim>
+    std::vector<Tensor<1, dim>>
+    Solid<dim>::body_force_nodal_forces(
+      const std::vector<Tensor<1, dim>> &density) const
+    {
+      const unsigned int n_q = quadrature_formula.size();
+      AssertDimension(density.size(), triangulation.n_active_cells() * n_q);
+      FEValues<dim>                        fv(fe,
+                       quadrature_formula,
+                       update_values | update_JxW_values);
+      Vector<double>                       f_all(dof_handler.n_dofs());
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          cell->get_dof_indices(dofs);
+          const unsigned int first = cell->active_cell_index() * n_q;
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const unsigned int c = fe.system_to_component_index(i).first;
+              double             f = 0;
+              for (unsigned int q = 0; q < n_q; ++q)
+                f += fv.shape_value(i, q) * density[first + q][c] * fv.JxW(q);
+              f_all[dofs[i]] += f;
+            }
+        }
+      return dof_to_nodal(f_all);
+    }
+
+    template <int dim>
     double
     Solid<dim>::min_jacobian() const
     {
@@ -526,52 +571,55 @@ namespace ifem
       return dof_to_nodal(f_all);
     }
 
-#define IFEM_SOLID_INSTANTIATE(dim)                                           \
-  template std::vector<types::global_dof_index>                               \
-                        Solid<dim>::rank_independent_dof_order() const;       \
-  template unsigned int Solid<dim>::n_nodes() const;                          \
-  template const std::vector<Point<dim>> &Solid<dim>::reference_positions()   \
-    const;                                                                    \
-  template const std::vector<std::array<types::global_dof_index, dim>>        \
-                                      &Solid<dim>::node_dof_indices() const;  \
-  template std::vector<Point<dim>>     Solid<dim>::current_positions() const; \
-  template std::vector<Tensor<1, dim>> Solid<dim>::nodal_velocities() const;  \
-  template std::vector<Tensor<1, dim>> Solid<dim>::nodal_accelerations()      \
-    const;                                                                    \
-  template void Solid<dim>::set_nodal_velocities(                             \
-    const std::vector<Tensor<1, dim>> &);                                     \
-  template void          Solid<dim>::advance_positions(const double);         \
-  template FSIForce<dim> Solid<dim>::fsi_force(                               \
-    const double,                                                             \
-    const double,                                                             \
-    const Tensor<1, dim> &,                                                   \
-    const std::vector<Tensor<1, dim>> &,                                      \
-    const VelocityGradient &,                                                 \
-    const std::vector<Tensor<1, dim>> &) const;                               \
-  template double Solid<dim>::elastic_cell_terms(                             \
-    const typename DoFHandler<dim>::active_cell_iterator &,                   \
-    const Vector<double> &,                                                   \
-    Vector<double> &,                                                         \
-    FullMatrix<double> *) const;                                              \
-  template double Solid<dim>::elastic_nodal_force(                            \
-    const Vector<double> &,                                                   \
-    std::vector<Tensor<1, dim>> &) const;                                     \
-  template std::vector<Point<dim>> Solid<dim>::quadrature_positions() const;  \
-  template double                  Solid<dim>::min_jacobian() const;          \
-  template double Solid<dim>::min_jacobian(const Vector<double> &) const;     \
-  template void   Solid<dim>::find_clamped_components();                      \
-  template const std::vector<std::array<bool, dim>>                           \
-                              &Solid<dim>::clamped_components() const;        \
-  template bool                Solid<dim>::has_clamped_components() const;    \
-  template std::vector<double> Solid<dim>::lumped_mass() const;               \
-  template Vector<double>      Solid<dim>::nodal_to_dof_vector(               \
-    const std::vector<Tensor<1, dim>> &) const;                          \
-  template Tensor<1, dim> Solid<dim>::velocity_integral(                      \
-    const std::vector<Tensor<1, dim>> &) const;                               \
-  template SolidIntegrals<dim> Solid<dim>::integrals(                         \
-    const std::vector<Tensor<1, dim>> &) const;                               \
-  template bool                        Solid<dim>::has_surface_loads() const; \
-  template std::vector<Tensor<1, dim>> Solid<dim>::surface_load_nodal_forces( \
+#define IFEM_SOLID_INSTANTIATE(dim)                                              \
+  template std::vector<types::global_dof_index>                                  \
+                        Solid<dim>::rank_independent_dof_order() const;          \
+  template unsigned int Solid<dim>::n_nodes() const;                             \
+  template const std::vector<Point<dim>> &Solid<dim>::reference_positions()      \
+    const;                                                                       \
+  template const std::vector<std::array<types::global_dof_index, dim>>           \
+                                      &Solid<dim>::node_dof_indices() const;     \
+  template std::vector<Point<dim>>     Solid<dim>::current_positions() const;    \
+  template std::vector<Tensor<1, dim>> Solid<dim>::nodal_velocities() const;     \
+  template std::vector<Tensor<1, dim>> Solid<dim>::nodal_accelerations()         \
+    const;                                                                       \
+  template void Solid<dim>::set_nodal_velocities(                                \
+    const std::vector<Tensor<1, dim>> &);                                        \
+  template void          Solid<dim>::advance_positions(const double);            \
+  template FSIForce<dim> Solid<dim>::fsi_force(                                  \
+    const double,                                                                \
+    const double,                                                                \
+    const Tensor<1, dim> &,                                                      \
+    const std::vector<Tensor<1, dim>> &,                                         \
+    const VelocityGradient &,                                                    \
+    const std::vector<Tensor<1, dim>> &) const;                                  \
+  template double Solid<dim>::elastic_cell_terms(                                \
+    const typename DoFHandler<dim>::active_cell_iterator &,                      \
+    const Vector<double> &,                                                      \
+    Vector<double> &,                                                            \
+    FullMatrix<double> *) const;                                                 \
+  template double Solid<dim>::elastic_nodal_force(                               \
+    const Vector<double> &,                                                      \
+    std::vector<Tensor<1, dim>> &) const;                                        \
+  template std::vector<Point<dim>>     Solid<dim>::quadrature_positions() const; \
+  template std::vector<double>         Solid<dim>::quadrature_weights() const;   \
+  template std::vector<Tensor<1, dim>> Solid<dim>::body_force_nodal_forces(      \
+    const std::vector<Tensor<1, dim>> &) const;                                  \
+  template double Solid<dim>::min_jacobian() const;                              \
+  template double Solid<dim>::min_jacobian(const Vector<double> &) const;        \
+  template void   Solid<dim>::find_clamped_components();                         \
+  template const std::vector<std::array<bool, dim>>                              \
+                              &Solid<dim>::clamped_components() const;           \
+  template bool                Solid<dim>::has_clamped_components() const;       \
+  template std::vector<double> Solid<dim>::lumped_mass() const;                  \
+  template Vector<double>      Solid<dim>::nodal_to_dof_vector(                  \
+    const std::vector<Tensor<1, dim>> &) const;                             \
+  template Tensor<1, dim> Solid<dim>::velocity_integral(                         \
+    const std::vector<Tensor<1, dim>> &) const;                                  \
+  template SolidIntegrals<dim> Solid<dim>::integrals(                            \
+    const std::vector<Tensor<1, dim>> &) const;                                  \
+  template bool                        Solid<dim>::has_surface_loads() const;    \
+  template std::vector<Tensor<1, dim>> Solid<dim>::surface_load_nodal_forces(    \
     const double) const;
 
     IFEM_SOLID_INSTANTIATE(2)

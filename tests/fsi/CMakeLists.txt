@@ -15,6 +15,13 @@ foreach(_np 1 2)
   ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi
     MPI ${_np})
 endforeach()
+# Electrophoresis (Eq. 15) with the field solved by the driver: a charged
+# disc between plate electrodes moves as the same disc under the equivalent
+# gravity; the term without an Electric field is refused; 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_electrophoresis SOURCE electrophoresis.cc
+    COMPONENTS fsi MPI ${_np})
+endforeach()
 # The disc-in-cavity scene, coarse, 20 steps: regression against the stored
 # output; 1 and 2 ranks compare with the same file.
 foreach(_np 1 2)

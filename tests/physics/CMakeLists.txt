@@ -12,3 +12,7 @@ ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_in
 # total force and torque, the flat-gap closed form, bad input
 # (doc/physics.md).
 ifem_add_test(NAME physics_surface_potentials SOURCE surface_potentials.cc COMPONENTS base solid physics)
+# The electrokinetic force terms: electrophoresis in a uniform DC and AC
+# field, dielectrophoresis on a small sphere in the 3d coaxial field, bad
+# input (doc/electrokinetics.md).
+ifem_add_test(NAME physics_electrokinetic_terms SOURCE electrokinetic_terms.cc COMPONENTS base solid physics)

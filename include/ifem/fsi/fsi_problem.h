@@ -56,7 +56,10 @@ namespace ifem
   {
     template <int dim>
     class ForceTerm;
-  }
+    template <int dim>
+    class ElectricField;
+    struct ElectricFieldParameters;
+  } // namespace physics
 
   namespace fsi
   {
@@ -245,6 +248,30 @@ namespace ifem
        */
       void
       compute_interaction_forces();
+      /**
+       * @name The electric field (electric_coupling.cc)
+       * `subsection Electric field`: the quasi-static potential on the fluid
+       * mesh, solved at the first step and every `Re-solve interval`
+       * steps (and again after refinement or a restart), for the terms
+       * that use it (electrophoresis, dielectrophoresis).
+       */
+      /** @{ */
+      /**
+       * Reads `Electric field` if the scene declares it; InputError naming
+       * a term that uses the field when there is none.
+       */
+      void
+      parse_electric_field_parameters();
+      /** Creates the field and hands it to the terms that use it. */
+      void
+      setup_electric_field();
+      /** Solves the field if the step @p step is due or the mesh changed. */
+      void
+      update_electric_field(const unsigned int step);
+      /** Writes phi, E and |E_rms|^2 of output step @p step. */
+      void
+      write_electric_field(const unsigned int step);
+      /** @} */
       /** The interaction terms' end_time_step() at the accepted x^{n+1}. */
       void
       end_interaction_step();
@@ -349,7 +376,11 @@ namespace ifem
       std::vector<std::unique_ptr<physics::InteractionTerm<dim>>>
                           interaction_terms;
       std::vector<double> interaction_energies;
-      Tensor<1, dim>      gravity;
+      /** `Electric field`, if the scene has that subsection. */
+      std::unique_ptr<physics::ElectricFieldParameters> electric_params;
+      std::unique_ptr<physics::ElectricField<dim>>      electric_field;
+      std::unique_ptr<PVDRecord>                        electric_record;
+      Tensor<1, dim>                                    gravity;
       /** The initial finest level of the fluid mesh. */
       unsigned int base_level = 0;
       /** `FSI/Force solids`: indices of the solids in drag and lift. */

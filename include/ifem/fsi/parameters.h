@@ -124,6 +124,15 @@ namespace ifem
      */
     std::vector<std::string>
     solid_names_in_text(const std::string &prm_text);
+
+    /**
+     * Whether the text of a parameter file opens the top-level subsection
+     * @p name (an optional component such as `Electric field` is declared
+     * only then, so that its entries are refused where it is not used).
+     */
+    bool
+    has_top_level_subsection(const std::string &prm_text,
+                             const std::string &name);
   } // namespace fsi
 } // namespace ifem
 

@@ -21,9 +21,18 @@
 
 namespace ifem
 {
+  namespace solid
+  {
+    template <int dim>
+    class Solid;
+  }
+
   namespace physics
   {
     using namespace dealii;
+
+    template <int dim>
+    class ElectricField;
 
     /**
      * A read-only view of one solid at the time the forces are evaluated:
@@ -38,6 +47,11 @@ namespace ifem
       const std::vector<Point<dim>>       &positions;
       const std::vector<Tensor<1, dim>>   &velocities;
       const solid::SurfaceQuadrature<dim> &surface;
+      /**
+       * The solid itself, for terms that integrate over its volume
+       * (solid::Solid::quadrature_positions(), body_force_nodal_forces()).
+       */
+      const solid::Solid<dim> *solid = nullptr;
     };
 
     /**
@@ -90,6 +104,29 @@ namespace ifem
       {
         (void)solids;
         (void)time;
+      }
+
+      /**
+       * Whether the term needs the electric field (`subsection Electric
+       * field` of the scene); the driver refuses such a term without one.
+       */
+      virtual bool
+      uses_electric_field() const
+      {
+        return false;
+      }
+
+      /**
+       * Gives the term the driver's electric field, before the first force
+       * evaluation. The field is solved (and re-solved as `Electric
+       * field/Re-solve interval` says) before the terms are evaluated;
+       * ElectricField::evaluate() is collective, and every rank evaluates
+       * the terms with the same views.
+       */
+      virtual void
+      set_electric_field(const ElectricField<dim> &field)
+      {
+        (void)field;
       }
 
       /** Writes the term's state as whitespace-separated text. */

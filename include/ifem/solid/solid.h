@@ -288,6 +288,23 @@ namespace ifem
       std::vector<Point<dim>>
       quadrature_positions() const;
 
+      /**
+       * The reference weights JxW_0 of the quadrature points, in the order
+       * of quadrature_positions().
+       */
+      std::vector<double>
+      quadrature_weights() const;
+
+      /**
+       * The nodal forces f_a = int b N_a dOmega_0 (node order) of a body
+       * force density @p density per reference volume, given at the
+       * quadrature points in the order of quadrature_positions(): the
+       * consistent load of a body force term (over all cells on every
+       * rank, no communication).
+       */
+      std::vector<Tensor<1, dim>>
+      body_force_nodal_forces(const std::vector<Tensor<1, dim>> &density) const;
+
       /** min over all quadrature points of J = det(I + Grad u). */
       double
       min_jacobian() const;
