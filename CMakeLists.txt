@@ -35,6 +35,7 @@ ifem_add_component(fluid base)
 ifem_add_component(solid base)
 ifem_add_component(coupling base)
 ifem_add_component(physics base solid)
+ifem_add_component(solid_problem base solid physics)
 ifem_add_component(fsi base fluid solid coupling physics)
 ifem_add_component(scenes base fluid solid coupling physics fsi)
 

@@ -315,6 +315,14 @@ namespace ifem
     void
     Solid<dim>::initialize_dynamics()
     {
+      set_initial_state();
+      initialize_acceleration();
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::set_initial_state()
+    {
       current_time = 0;
       // interpolate() fills the DoFs of locally owned cells only: do it on
       // the distributed vector and gather.
@@ -328,10 +336,26 @@ namespace ifem
       for (const auto &line : newton_constraints.get_lines())
         if (line.entries.empty())
           v[line.index] = 0; // fixed Dirichlet DoFs do not move
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::initialize_acceleration(
+      const std::vector<Tensor<1, dim>> &extra_forces)
+    {
+      const Vector<double> f = extra_forces.empty()
+                                 ? Vector<double>()
+                                 : nodal_to_dof_vector(extra_forces);
       // M a0 = f_ext - f_int(u0)
       try
         {
-          assemble(true, 1., 0., 1., nullptr, false);
+          assemble(true,
+                   1.,
+                   0.,
+                   1.,
+                   nullptr,
+                   false,
+                   extra_forces.empty() ? nullptr : &f);
         }
       catch (const internal::InvertedElement &e)
         {
@@ -345,30 +369,110 @@ namespace ifem
     void
     Solid<dim>::do_time_step(const double dt_step)
     {
-      u_old          = u;
-      v_old          = v;
-      a_old          = a;
-      const double t = current_time + dt_step;
-      // predictor: constant velocity, Dirichlet values at t
-      u.add(dt_step, v_old);
-      apply_dirichlet(1., t);
+      begin_time_step(dt_step);
       std::string why;
-      if (!newton(1., t, true, dt_step, why))
+      if (!newton(1., step_time, true, dt_step, why))
         {
-          u = u_old;
-          v = v_old;
-          a = a_old;
-          throw SolverFailure("solid: time step at t = " + std::to_string(t)
-                              + " failed: " + why
+          restore_time_step();
+          throw SolverFailure("solid: time step at t = "
+                              + std::to_string(step_time) + " failed: " + why
                               + "; try a smaller Solid/Time integration/Time "
                                 "step");
         }
-      // the Newmark velocity with the converged a
+      end_time_step();
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::newmark_kinematics()
+    {
+      const double c_mass = 1. / (newmark_beta * step_dt * step_dt);
       for (unsigned int i = 0; i < u.size(); ++i)
-        v[i] = v_old[i]
-               + dt_step
-                   * ((1. - newmark_gamma) * a_old[i] + newmark_gamma * a[i]);
-      current_time = t;
+        {
+          a[i] = c_mass * (u[i] - u_old[i] - step_dt * v_old[i])
+                 - (1. / (2. * newmark_beta) - 1.) * a_old[i];
+          v[i] = v_old[i]
+                 + step_dt
+                     * ((1. - newmark_gamma) * a_old[i] + newmark_gamma * a[i]);
+        }
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::begin_time_step(const double dt_step)
+    {
+      u_old                  = u;
+      v_old                  = v;
+      a_old                  = a;
+      step_dt                = dt_step;
+      step_time              = current_time + dt_step;
+      last_newton_iterations = last_linear_iterations = 0;
+      // predictor: constant velocity, Dirichlet values at t^{n+1}
+      u.add(dt_step, v_old);
+      apply_dirichlet(1., step_time);
+      newmark_kinematics();
+    }
+
+    template <int dim>
+    double
+    Solid<dim>::assemble_time_step(
+      const std::vector<Tensor<1, dim>> &extra_forces)
+    {
+      AssertThrow(alpha_m == 0. && alpha_f == 0.,
+                  ExcMessage("Solid::assemble_time_step needs Solid/Time "
+                             "integration/Scheme = newmark"));
+      const Vector<double> f = extra_forces.empty()
+                                 ? Vector<double>()
+                                 : nodal_to_dof_vector(extra_forces);
+      try
+        {
+          return assemble(true,
+                          1.,
+                          step_time,
+                          1. / (newmark_beta * step_dt * step_dt),
+                          &a,
+                          true,
+                          extra_forces.empty() ? nullptr : &f);
+        }
+      catch (const internal::InvertedElement &e)
+        {
+          throw SolverFailure("inverted element in " + e.where);
+        }
+    }
+
+    template <int dim>
+    bool
+    Solid<dim>::newton_update()
+    {
+      Vector<double> du(u.size());
+      last_linear_iterations += solve_linear(du);
+      u += du;
+      newmark_kinematics();
+      return du.l2_norm() <= parameters.newton_relative_tolerance * u.l2_norm();
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::end_time_step()
+    {
+      newmark_kinematics();
+      current_time = step_time;
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::restore_time_step()
+    {
+      u = u_old;
+      v = v_old;
+      a = a_old;
+    }
+
+    template <int dim>
+    double
+    Solid<dim>::time() const
+    {
+      return current_time;
     }
 
     template <int dim>
@@ -742,9 +846,5 @@ namespace ifem
     template class Solid<2>;
     template class Solid<3>;
 
-    IFEM_REGISTER_PROBLEM("solid",
-                          "total-Lagrangian hyperelastic solid (statics, "
-                          "Newmark dynamics)",
-                          Solid)
   } // namespace solid
 } // namespace ifem

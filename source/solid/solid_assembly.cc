@@ -60,7 +60,8 @@ namespace ifem
                          const double          time,
                          const double          mass_coefficient,
                          const Vector<double> *acceleration,
-                         const bool            stiffness)
+                         const bool            stiffness,
+                         const Vector<double> *extra_force)
     {
       TimerOutput::Scope scope(timer, "assembly");
       if (matrix)
@@ -115,6 +116,18 @@ namespace ifem
             newton_constraints.distribute_local_to_global(cell_rhs,
                                                           dofs,
                                                           system_rhs);
+        }
+      if (extra_force)
+        {
+          // nodal forces: each owned DoF once, through the constraints
+          std::vector<types::global_dof_index> owned;
+          locally_owned_dofs.fill_index_vector(owned);
+          Vector<double> values(owned.size());
+          for (unsigned int i = 0; i < owned.size(); ++i)
+            values[i] = (*extra_force)[owned[i]];
+          newton_constraints.distribute_local_to_global(values,
+                                                        owned,
+                                                        system_rhs);
         }
       if (matrix)
         system_matrix.compress(VectorOperation::add);
@@ -487,7 +500,8 @@ namespace ifem
                                        const double,                             \
                                        const double,                             \
                                        const Vector<double> *,                   \
-                                       const bool);                              \
+                                       const bool,                               \
+                                       const Vector<double> *);                  \
   template void   Solid<dim>::assemble_cell(                                     \
     const typename DoFHandler<dim>::active_cell_iterator &,                    \
     FEValues<dim> &,                                                           \

@@ -139,10 +139,27 @@ namespace ifem
 
       /**
        * Sets the initial displacement and velocity from the .prm functions
-       * and the consistent initial acceleration M a0 = f_ext - f_int.
+       * and the consistent initial acceleration M a0 = f_ext - f_int
+       * (set_initial_state(), then initialize_acceleration()).
        */
       void
       initialize_dynamics();
+
+      /**
+       * u and v at t = 0 from `Initial displacement` and `Initial
+       * velocity`, with the Dirichlet values at t = 0.
+       */
+      void
+      set_initial_state();
+
+      /**
+       * The consistent initial acceleration M a0 = f_ext - f_int(u0) +
+       * @p extra_forces (nodal forces in node order, e.g. the interaction
+       * terms'; may be empty). InputError if u0 inverts an element.
+       */
+      void
+      initialize_acceleration(const std::vector<Tensor<1, dim>> &extra_forces
+                              = {});
 
       /**
        * One Newmark (or generalized-alpha, Chung & Hulbert 1993) step of
@@ -150,6 +167,57 @@ namespace ifem
        */
       void
       do_time_step(const double dt);
+
+      /**
+       * @name A Newmark step whose Newton iteration the caller drives
+       *
+       * For forces that depend on several solids (SolidProblem): each
+       * iterate holds the Newmark u, v, a of t^{n+1} = time() + dt, so the
+       * caller can evaluate its forces at the iterate, pass them to
+       * assemble_time_step() and call newton_update() until converged.
+       * Only `Scheme = newmark` (no generalized-alpha weights).
+       */
+      /** @{ */
+
+      /**
+       * Keeps the state at t^n, predicts u^{n+1} = u^n + dt v^n with the
+       * Dirichlet values at t^{n+1}, and sets v and a of that iterate.
+       */
+      void
+      begin_time_step(const double dt);
+
+      /**
+       * Assembles the Newmark residual R = M a + f_int - f_ext -
+       * @p extra_forces (nodal, node order; may be empty) at the current
+       * iterate and its tangent without the extra forces' derivative.
+       * Returns |R| on the unconstrained DoFs. Throws SolverFailure naming
+       * the cell if the iterate inverts an element.
+       */
+      double
+      assemble_time_step(const std::vector<Tensor<1, dim>> &extra_forces);
+
+      /**
+       * Solves with the tangent of the last assemble_time_step(), adds the
+       * update to u and sets v and a of the new iterate. Returns whether
+       * the update is negligible against u (|du| <= `Newton relative
+       * tolerance` |u|: converged at the residual's round-off floor).
+       * Adds the linear iterations to last_linear_iterations.
+       */
+      bool
+      newton_update();
+
+      /** Accepts the iterate: time() becomes t^{n+1}. */
+      void
+      end_time_step();
+
+      /** Puts u, v and a back to t^n. */
+      void
+      restore_time_step();
+
+      /** The time of the accepted state. */
+      double
+      time() const;
+      /** @} */
 
       /** The parameters the solid was built from. */
       const SolidParameters<dim> &
@@ -499,7 +567,8 @@ namespace ifem
        * @p time is the functions' t; @p mass_coefficient multiplies the
        * mass matrix in the tangent, @p acceleration (may be null) gives the
        * inertia in the residual. @p stiffness = false leaves K out (used
-       * for the initial acceleration). Returns the l2 norm of R on the
+       * for the initial acceleration). @p extra_force (a DoF vector, may be
+       * null) is added to f_ext. Returns the l2 norm of R on the
        * unconstrained DoFs. Throws the internal InvertedElement if J <= 0.
        */
       double
@@ -508,7 +577,16 @@ namespace ifem
                const double          time,
                const double          mass_coefficient,
                const Vector<double> *acceleration,
-               const bool            stiffness = true);
+               const bool            stiffness   = true,
+               const Vector<double> *extra_force = nullptr);
+
+      /**
+       * a and v of the Newmark rule from u and the state at t^n:
+       * a = (u - u^n - dt v^n) / (beta dt^2) - (1 / (2 beta) - 1) a^n,
+       * v = v^n + dt ((1 - gamma) a^n + gamma a).
+       */
+      void
+      newmark_kinematics();
 
       unsigned int
       solve_linear(Vector<double> &du);
@@ -561,6 +639,8 @@ namespace ifem
       // state: complete vectors, identical on all ranks
       Vector<double> u, v, a, u_old, v_old, a_old, v_fsi_previous;
       double         current_time = 0;
+      /** dt and t^{n+1} of the step begin_time_step() started. */
+      double step_dt = 0, step_time = 0;
 
       // nodes
       std::vector<Point<dim>>                               node_points;
