@@ -104,3 +104,19 @@ ifem_add_prm_test(NAME solid_exe_input_error
 ifem_add_test(NAME solid_bouncing_discs SOURCE bouncing_discs.cc
   COMPONENTS solid_problem
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm 0.002)
+# The solid problem refuses what it cannot run, naming the entry.
+ifem_add_test(NAME solid_input_time_step_differs SOURCE run_prm.cc
+  COMPONENTS solid_problem
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm
+       --set "right/Solid/Time integration/Time step=0.001"
+       --expect-input-error "right/Solid/Time integration/Time step = 0.001 differs from left's")
+ifem_add_test(NAME solid_input_terms_need_newmark SOURCE run_prm.cc
+  COMPONENTS solid_problem
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm
+       --set "left/Solid/Time integration/Scheme=generalized-alpha"
+       --expect-input-error "left/Solid/Time integration/Scheme = generalized-alpha: a solid problem with")
+ifem_add_test(NAME solid_input_solid_output SOURCE run_prm.cc
+  COMPONENTS solid_problem
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm
+       --set "left/Output/Output directory=elsewhere"
+       --expect-input-error "left/Output/Output directory: the top-level Output decides")
