@@ -120,3 +120,21 @@ ifem_add_test(NAME solid_input_solid_output SOURCE run_prm.cc
   ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm
        --set "left/Output/Output directory=elsewhere"
        --expect-input-error "left/Output/Output directory: the top-level Output decides")
+# The bouncing discs to t = 0.2 (through the first encounter) on 1 and 2
+# ranks give the same state (this code's values to the 10 digits of
+# statistics.csv).
+foreach(_np 1 2)
+  if(_np EQUAL 1)
+    set(_mpi)
+  else()
+    set(_mpi MPI ${_np})
+  endif()
+  ifem_add_test(NAME solid_bouncing_discs_short ${_mpi} SOURCE run_prm.cc
+    COMPONENTS solid_problem
+    ARGS ${CMAKE_CURRENT_SOURCE_DIR}/bouncing_discs.prm
+         --set "left/Solid/Time integration/End time=0.2"
+         --set "right/Solid/Time integration/End time=0.2"
+         --check left_x=-0.5957320454:2e-10
+         --check kinetic_energy=0.802995175:2e-9
+         --check lennard-jones_energy=-0.01637857389:2e-11)
+endforeach()
