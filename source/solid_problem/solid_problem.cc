@@ -123,6 +123,7 @@ namespace ifem
             throw InputError("Solid problem/Solids: '" + names[i]
                              + "' is named twice");
 
+      coupled = !names.empty();
       if (names.empty())
         {
           solids.push_back(std::make_unique<Solid<dim>>(prm, comm));
@@ -184,8 +185,8 @@ namespace ifem
       terms      = interactions.create_terms<dim>(prm, names);
       term_names = interactions.terms;
       term_energies.assign(terms.size(), 0.);
-
-      if (terms.empty() && solids.size() == 1)
+      coupled = coupled || !terms.empty();
+      if (!coupled)
         return;
       // The coupled run: every solid steps with the same Newmark rule.
       const auto prefix = [&](const unsigned int s) {
@@ -193,10 +194,10 @@ namespace ifem
       };
       const SolidParameters<dim> &first = solids[0]->get_parameters();
       if (first.scheme != "newmark")
-        throw InputError(
-          prefix(0) + "Solid/Time integration/Scheme = " + first.scheme
-          + ": a solid problem with Interactions/Terms or several solids "
-            "needs newmark");
+        throw InputError(prefix(0)
+                         + "Solid/Time integration/Scheme = " + first.scheme
+                         + ": a solid problem with Interactions/Terms or Solid "
+                           "problem/Solids needs newmark");
       for (unsigned int s = 1; s < solids.size(); ++s)
         {
           const SolidParameters<dim> &p       = solids[s]->get_parameters();
@@ -442,7 +443,7 @@ namespace ifem
     void
     SolidProblem<dim>::run()
     {
-      if (terms.empty() && solids.size() == 1)
+      if (!coupled)
         solids[0]->run();
       else
         run_dynamics();

@@ -37,9 +37,10 @@ namespace ifem
     class Solid;
 
     /**
-     * The solid-only driver. Without interaction terms and with one solid
-     * it is that solid's own run (Solid::run(): statics or dynamics).
-     * With `Interactions/Terms` or several solids it integrates all solids
+     * The solid-only driver. Without interaction terms and without
+     * `Solid problem/Solids` it is the one solid's own run (Solid::run():
+     * statics or dynamics). With `Interactions/Terms` or named solids it
+     * integrates all solids
      * together with the Newmark rule (`Solid/Time integration/Scheme =
      * newmark`, the same time step in every solid): in each time step the
      * terms' nodal forces f(x^{n+1}) enter every solid's residual at the
@@ -73,7 +74,7 @@ namespace ifem
        * InputError naming the entry at fault: a reserved or repeated
        * solid name, a set `NAME/Output` entry (the driver's `Output`
        * decides), time integration entries that differ between solids,
-       * a scheme other than newmark with terms or several solids.
+       * a scheme other than newmark with terms or named solids.
        */
       explicit SolidProblem(ParameterHandler &prm);
 
@@ -134,7 +135,7 @@ namespace ifem
       void
       write_output(const unsigned int step, const double time);
 
-      /** Runs the coupled dynamics (terms or several solids). */
+      /** Runs the coupled dynamics (terms or named solids). */
       void
       run_dynamics();
 
@@ -148,6 +149,8 @@ namespace ifem
       std::vector<std::unique_ptr<physics::InteractionTerm<dim>>> terms;
       std::vector<std::string>                                    term_names;
       std::vector<double>                                         term_energies;
+      /** Terms or named solids: the solids step together (run_dynamics()). */
+      bool coupled = false;
       /** The time step, end time and Newton limit all solids share. */
       double       time_step = 0, end_time = 0;
       unsigned int max_newton_iterations  = 0;
