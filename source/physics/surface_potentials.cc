@@ -2,6 +2,7 @@
 // surface quadrature points of two solids, neighbours found with an rtree.
 
 #include <ifem/base/exceptions.h>
+#include <ifem/physics/potential_laws.h>
 #include <ifem/physics/surface_potentials.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -281,16 +282,14 @@ namespace ifem
     double
     MorsePotential<dim>::phi(const double r) const
     {
-      const double e = std::exp(beta * (r0 - r));
-      return D_e * (e * e - 2. * e);
+      return MorseLaw{D_e, beta, r0}.phi(r);
     }
 
     template <int dim>
     double
     MorsePotential<dim>::dphi(const double r) const
     {
-      const double e = std::exp(beta * (r0 - r));
-      return -2. * D_e * beta * (e * e - e);
+      return MorseLaw{D_e, beta, r0}.dphi(r);
     }
 
     template <int dim>
@@ -328,16 +327,14 @@ namespace ifem
     double
     LennardJonesPotential<dim>::phi(const double r) const
     {
-      const double s6 = std::pow(sigma / r, 6);
-      return 4. * epsilon * (s6 * s6 - s6);
+      return LennardJonesLaw{epsilon, sigma}.phi(r);
     }
 
     template <int dim>
     double
     LennardJonesPotential<dim>::dphi(const double r) const
     {
-      const double s6 = std::pow(sigma / r, 6);
-      return -24. * epsilon * (2. * s6 * s6 - s6) / r;
+      return LennardJonesLaw{epsilon, sigma}.dphi(r);
     }
 
     template <int dim>
@@ -372,14 +369,14 @@ namespace ifem
     double
     SpringPotential<dim>::phi(const double r) const
     {
-      return 0.5 * stiffness * (r - rest_length) * (r - rest_length);
+      return SpringLaw{stiffness, rest_length}.phi(r);
     }
 
     template <int dim>
     double
     SpringPotential<dim>::dphi(const double r) const
     {
-      return stiffness * (r - rest_length);
+      return SpringLaw{stiffness, rest_length}.dphi(r);
     }
 
     template class SurfacePairPotential<2>;

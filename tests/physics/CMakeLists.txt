@@ -12,3 +12,7 @@ ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_in
 # total force and torque, the flat-gap closed form, bad input
 # (doc/physics.md).
 ifem_add_test(NAME physics_surface_potentials SOURCE surface_potentials.cc COMPONENTS base solid physics)
+# The wall potential: -dPhi_h/dx by central differences, the distance
+# from a circle's polygon against closed forms, bad input (doc/physics.md).
+ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics)
+ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics MPI 2)

@@ -13,6 +13,9 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <deal.II/fe/mapping.h>
+#include <deal.II/grid/tria.h>
+
 #include <functional>
 #include <iosfwd>
 #include <memory>
@@ -71,6 +74,23 @@ namespace ifem
         const std::vector<SolidView<dim>>        &solids,
         const double                              time,
         std::vector<std::vector<Tensor<1, dim>>> &forces) const = 0;
+
+      /**
+       * Gives the term the fluid mesh and its mapping. The FSI driver calls
+       * it once the fluid mesh is final at the set-up (after the refinement
+       * near the solids, or the mesh of a restart) and again after every
+       * refinement during the run, before the next add_nodal_forces(). The
+       * triangulation may be distributed: a term that needs the fluid's
+       * geometry gathers it from all ranks, so that it sees the same on
+       * every rank. The default ignores the mesh.
+       */
+      virtual void
+      set_fluid_mesh(const Triangulation<dim> &triangulation,
+                     const Mapping<dim>       &mapping)
+      {
+        (void)triangulation;
+        (void)mapping;
+      }
 
       /** Whether add_nodal_forces() returns an energy. */
       virtual bool
