@@ -12,7 +12,6 @@
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/fsi/implicit_elasticity.h>
 #include <ifem/physics/force_term.h>
-#include <ifem/physics/wall_repulsion.h>
 #include <ifem/solid/solid.h>
 
 #include <deal.II/base/bounding_box.h>
@@ -21,7 +20,6 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/dofs/dof_tools.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -356,22 +354,10 @@ namespace ifem
 
     template <int dim>
     void
-    FSIProblem<dim>::add_wall_repulsion()
+    FSIProblem<dim>::pass_fluid_mesh_to_terms()
     {
-      const auto  &tria = ns->get_triangulation();
-      const double h    = GridTools::minimal_cell_diameter(tria)
-                       / std::sqrt(double(dim))
-                       / std::pow(2., double(params.refinement_levels));
-      const double d
-        = params.wall_distance > 0
-            ? params.wall_distance
-            : 2. * solids.front()->nodes->get_dilation_factor() * h;
-      const auto box = GridTools::compute_bounding_box(tria);
-      for (auto &s : solids)
-        s->terms.push_back(
-          std::make_unique<physics::WallRepulsion<dim>>(box,
-                                                        params.wall_stiffness,
-                                                        d));
+      for (auto &term : interaction_terms)
+        term->set_fluid_mesh(ns->get_triangulation(), ns->get_mapping());
     }
 
     template <int dim>
@@ -408,8 +394,6 @@ namespace ifem
       setup_solids();
       if (!params.checkpoint.restart)
         base_level = ns->get_triangulation().n_global_levels() - 1;
-      if (params.wall_stiffness > 0)
-        add_wall_repulsion();
       if (params.refinement_levels > 0 && !params.checkpoint.restart)
         {
           // one level per pass; the initial condition is set again on the
@@ -418,6 +402,7 @@ namespace ifem
             refine_near_solids(false);
           ns->setup();
         }
+      pass_fluid_mesh_to_terms();
       setup_fluid_vectors();
       try
         {
@@ -601,6 +586,7 @@ namespace ifem
           return; // setup() follows
         }
       ns->refine_flagged_cells(); // transfers u, u^n, u^{n-1}, du/dt
+      pass_fluid_mesh_to_terms();
       setup_fluid_vectors();
       time_derivative = ns->get_time_derivative();
       // the transfers notice the new mesh and rebuild their fluid data

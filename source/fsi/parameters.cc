@@ -142,17 +142,6 @@ namespace ifem
                         "in kernel support radii of the refined cells "
                         "(2 a = 2 c h for rkpm, with c = Coupling/Dilation "
                         "factor), plus half a cell.");
-      prm.declare_entry("Wall repulsion stiffness",
-                        "0",
-                        Patterns::Double(0.),
-                        "k of a per-node spring k (1 - g/d) pushing solid "
-                        "nodes off the walls of the fluid's bounding box "
-                        "(gap g < d = Wall repulsion distance); 0: off.");
-      prm.declare_entry("Wall repulsion distance",
-                        "0",
-                        Patterns::Double(0.),
-                        "d of Wall repulsion stiffness; 0: one kernel "
-                        "support radius 2 c h of the smallest fluid cell.");
       prm.declare_entry("Force solids",
                         "",
                         Patterns::Anything(),
@@ -216,8 +205,6 @@ namespace ifem
       refinement_levels   = prm.get_integer("Refinement levels near solids");
       refinement_interval = prm.get_integer("Refinement interval");
       refinement_band     = prm.get_double("Refinement band");
-      wall_stiffness      = prm.get_double("Wall repulsion stiffness");
-      wall_distance       = prm.get_double("Wall repulsion distance");
       prm.leave_subsection();
 
       check_unique(solids, "FSI/Solids");

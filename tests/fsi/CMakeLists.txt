@@ -15,6 +15,16 @@ foreach(_np 1 2)
   ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi
     MPI ${_np})
 endforeach()
+# Interactions/wall: a stiff disc pushed by gravity toward a straight wall
+# (a channel's bottom) and toward a curved one (the boundary of a circular
+# domain) stops at the gap where the wall's force balances its weight,
+# within 1 %; 1 and 2 ranks.
+foreach(_case channel circle)
+  foreach(_np 1 2)
+    ifem_add_test(NAME fsi_wall_gap_${_case} SOURCE wall_gap.cc
+      COMPONENTS fsi PROGRAM fsi_wall_gap ARGS ${_case} MPI ${_np})
+  endforeach()
+endforeach()
 # The disc-in-cavity scene, coarse, 20 steps: regression against the stored
 # output; 1 and 2 ranks compare with the same file.
 foreach(_np 1 2)

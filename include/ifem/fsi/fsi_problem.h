@@ -328,9 +328,9 @@ namespace ifem
        */
       void
       setup_solids();
-      /** `FSI/Wall repulsion stiffness`: a physics::WallRepulsion per solid. */
+      /** Hands the fluid mesh to the interaction terms (set_fluid_mesh). */
       void
-      add_wall_repulsion();
+      pass_fluid_mesh_to_terms();
       /** Writes the last good state and throws SolverFailure. */
       [[noreturn]] void
       fail(const std::string &what);

@@ -96,8 +96,6 @@ namespace ifem
       unsigned int refinement_levels   = 0;
       unsigned int refinement_interval = 1;
       double       refinement_band     = 2;
-      /** `FSI/Wall repulsion stiffness` and `distance` (0: off / auto). */
-      double wall_stiffness = 0, wall_distance = 0;
       /** `Output/Checkpoint interval` and `Output/Restart`. */
       CheckpointParameters checkpoint;
 
