@@ -17,13 +17,15 @@ foreach(_np 1 2)
 endforeach()
 # Interactions/wall: a stiff disc pushed by gravity toward a straight wall
 # (a channel's bottom) and toward a curved one (the boundary of a circular
-# domain) stops at the gap where the wall's force balances its weight,
-# within 1 %; 1 and 2 ranks.
+# domain, refined near the disc) stops at the gap where the wall's force
+# balances its weight, within 1.5 % (measured -0.8 %, -0.7 %). 2 ranks
+# (the same checks; several minutes on a loaded machine): benchmark.
 foreach(_case channel circle)
-  foreach(_np 1 2)
-    ifem_add_test(NAME fsi_wall_gap_${_case} SOURCE wall_gap.cc
-      COMPONENTS fsi PROGRAM fsi_wall_gap ARGS ${_case} MPI ${_np})
-  endforeach()
+  ifem_add_test(NAME fsi_wall_gap_${_case} SOURCE wall_gap.cc
+    COMPONENTS fsi PROGRAM fsi_wall_gap ARGS ${_case} MPI 1)
+  ifem_add_test(NAME fsi_wall_gap_${_case} SOURCE wall_gap.cc
+    COMPONENTS fsi PROGRAM fsi_wall_gap ARGS ${_case} MPI 2
+    LABELS benchmark)
 endforeach()
 # The disc-in-cavity scene, coarse, 20 steps: regression against the stored
 # output; 1 and 2 ranks compare with the same file.

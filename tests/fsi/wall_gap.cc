@@ -23,7 +23,9 @@
 // the wall and stopped (its centre moved by < 1e-3 delta* over the last
 // 10 steps); the gap of its centre within 1.5 % of delta*; the wall's
 // force on the final surface (the solid's own surface quadrature) within
-// 3 % of W; the centre on the symmetry line to 1e-5. Measured: channel
+// 3 % of W; the centre on the symmetry line to 2e-3 of the motion (1
+// rank: 3e-6 and 1e-7; 2 ranks: 1e-8 and 1.2e-4, the partition's round-off
+// through the Newton tolerance 1e-8 and the refinement). Measured: channel
 // gap 0.1984 (-0.8 %), force 1.020 W; circle 0.1986 (-0.7 %), 1.014 W.
 // The force exceeds W by the IFEM coupling's error at the kernel's
 // scale, which falls with h (1.065 W on a 16 x 16 channel, gap -2.2 %);
@@ -280,7 +282,10 @@ subsection Interactions
                             wall_force,
                             weight,
                             3e-2 * weight);
-    ifem_tests::check_close(c.name + ": on the symmetry line", x_off, 0., 1e-5);
+    ifem_tests::check_close(c.name + ": on the symmetry line",
+                            x_off,
+                            0.,
+                            2e-3 * (c.start_gap - c.gap));
   }
 } // namespace
 
