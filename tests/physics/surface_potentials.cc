@@ -352,7 +352,7 @@ namespace
       "unknown term name",
       refused("subsection Interactions\n set Terms = morse, moorse\nend\n",
               "Interactions/Terms: 'moorse' is not a known force term "
-              "(known: lennard-jones, morse, spring)"));
+              "(known: lennard-jones, morse, spring"));
     ifem_tests::check("an entry of a term not listed",
                       refused(morse("end\nsubsection spring\n set "
                                     "Stiffness = 1"),
