@@ -434,10 +434,10 @@ namespace ifem
       std::sort(w->elements.begin(), w->elements.end(), less);
       std::vector<typename Walls::Leaf> boxes;
       for (unsigned int i = 0; i < w->elements.size(); ++i)
-        boxes.emplace_back(
-          BoundingBox<dim>(std::vector<Point<dim>>(w->elements[i].begin(),
-                                                   w->elements[i].end())),
-          i);
+        boxes.emplace_back(BoundingBox<dim>(
+                             std::vector<Point<dim>>(w->elements[i].begin(),
+                                                     w->elements[i].end())),
+                           i);
       w->tree = pack_rtree(boxes);
       walls   = std::move(w);
     }
