@@ -21,6 +21,7 @@ endforeach()
 foreach(_np 1 2)
   ifem_add_test(NAME fsi_electrophoresis SOURCE electrophoresis.cc
     COMPONENTS fsi MPI ${_np})
+endforeach()
 # Interactions/wall: a stiff disc pushed by gravity toward a straight wall
 # (a channel's bottom) and toward a curved one (the boundary of a circular
 # domain, refined near the disc) stops at the gap where the wall's force
