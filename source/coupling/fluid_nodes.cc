@@ -17,13 +17,57 @@ namespace ifem
   {
     template <int dim>
     void
-    FluidNodes<dim>::reinit(const DoFHandler<dim> &dof_handler,
-                            const unsigned int     first_velocity_component,
-                            const double           support_radius)
+    FluidNodes<dim>::reinit(const DoFHandler<dim>  &dof_handler,
+                            const unsigned int      first_velocity_component,
+                            const double            support_radius,
+                            const PeriodicBox<dim> &periodic_box)
     {
       map_vertices(dof_handler.get_fe(), first_velocity_component);
       collect(dof_handler);
+      n_mesh_nodes = position.size();
+      original.resize(n_mesh_nodes);
+      for (unsigned int n = 0; n < n_mesh_nodes; ++n)
+        original[n] = n;
+      if (support_radius > 0. && periodic_box.any())
+        add_periodic_images(periodic_box, support_radius);
       build_support_tree(support_radius);
+    }
+
+
+
+    template <int dim>
+    void
+    FluidNodes<dim>::add_periodic_images(const PeriodicBox<dim> &box,
+                                         const double            support_radius)
+    {
+      // The points are wrapped into the box, so an image matters only if
+      // its support reaches into it. The two nodes of a periodic pair (a
+      // DoF and its periodicity master) each carry the volume of their own
+      // side; the image of one lands on the other, and together they are
+      // the node of the continued mesh.
+      const auto   shifts    = box.image_shifts();
+      const double tolerance = 1e-10;
+      for (unsigned int n = 0; n < n_mesh_nodes; ++n)
+        if (owned[n])
+          for (const auto &s : shifts)
+            {
+              bool reaches = true;
+              for (unsigned int d = 0; d < dim && reaches; ++d)
+                {
+                  const double x = position[n][d] + s[d];
+                  const double r = support_radius * h[n][d]
+                                   + tolerance * (box.upper[d] - box.lower[d]);
+                  reaches = x + r >= box.lower[d] && x - r <= box.upper[d];
+                }
+              if (!reaches)
+                continue;
+              position.push_back(position[n] + s);
+              dofs.push_back(dofs[n]);
+              volume.push_back(volume[n]);
+              h.push_back(h[n]);
+              owned.push_back(true);
+              original.push_back(n);
+            }
     }
 
 

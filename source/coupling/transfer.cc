@@ -157,7 +157,10 @@ namespace ifem
       communicator                   = tria.get_communicator();
       this_rank = Utilities::MPI::this_mpi_process(communicator);
 
-      nodes.reinit(*dof_handler, first_component, kernel->support_radius());
+      nodes.reinit(*dof_handler,
+                   first_component,
+                   kernel->support_radius(),
+                   periodic_box);
 
       tria_listener.disconnect();
       tria_listener
@@ -192,6 +195,9 @@ namespace ifem
         throw InputError("Coupling: the fluid mesh changed since "
                          "reinit_mesh(); call reinit() or reinit_mesh()");
       points = points_in;
+      located.resize(points.size());
+      for (unsigned int i = 0; i < points.size(); ++i)
+        located[i] = periodic_box.wrap(points[i]);
       locate_points();
       compute_weights();
     }
@@ -234,7 +240,7 @@ namespace ifem
         candidates;
       for (unsigned int i = 0; i < points.size(); ++i)
         {
-          const Point<dim> &p     = points[i];
+          const Point<dim> &p     = located[i];
           bool              found = false;
           // The solid moves less than a cell per step: try the old cell
           // first, and only then search the tree.
@@ -323,7 +329,7 @@ namespace ifem
               cell->get_dof_indices(dofs);
               Point<dim>          &xi = point_unit[i];
               const Tensor<2, dim> jacobian
-                = polish_unit_point(q1, cell, points[i], xi);
+                = polish_unit_point(q1, cell, located[i], xi);
               const Tensor<2, dim> inverse_transpose
                 = transpose(invert(jacobian));
               for (unsigned int v = 0; v < n_vertices; ++v)
@@ -350,7 +356,7 @@ namespace ifem
       WeightRows<double> cell_values;
       compute_cell_rows(cell_values);
       kernel->compute_weights(
-        KernelData<dim>{nodes, points, cell_values, communicator},
+        KernelData<dim>{nodes, located, cell_values, communicator},
         weights);
 
       // The nodes that the rows refer to, for gathering fluid values once.
@@ -359,10 +365,18 @@ namespace ifem
         used[J] = true;
       for (const unsigned int J : gradient_rows.node)
         used[J] = true;
+      std::vector<bool> used_mesh(nodes.n_mesh_nodes, false);
       used_nodes.clear();
       for (unsigned int J = 0; J < used.size(); ++J)
         if (used[J])
-          used_nodes.push_back(J);
+          {
+            used_nodes.push_back(J);
+            used_mesh[nodes.original[J]] = true;
+          }
+      used_mesh_nodes.clear();
+      for (unsigned int J = 0; J < used_mesh.size(); ++J)
+        if (used_mesh[J])
+          used_mesh_nodes.push_back(J);
     }
 
 
@@ -460,17 +474,17 @@ namespace ifem
                   ExcMessage("Coupling: spread() needs a non-ghosted vector"));
       std::vector<types::global_dof_index> indices;
       Vector<double>                       local;
-      indices.reserve(used_nodes.size() * dim);
-      for (const unsigned int J : used_nodes)
+      indices.reserve(used_mesh_nodes.size() * dim);
+      for (const unsigned int J : used_mesh_nodes)
         for (unsigned int c = 0; c < dim; ++c)
           indices.push_back(nodes.dofs[J][c]);
       local.reinit(indices.size());
       unsigned int k = 0;
-      for (const unsigned int J : used_nodes)
+      for (const unsigned int J : used_mesh_nodes)
         for (unsigned int c = 0; c < dim; ++c, ++k)
           local[k] = node_values[J][c];
-      // Hanging nodes pass their force to their masters; Dirichlet DoFs
-      // drop it (the wall takes it).
+      // Hanging nodes and periodicity-constrained DoFs pass their force to
+      // their masters; Dirichlet DoFs drop it (the wall takes it).
       constraints->distribute_local_to_global(local, indices, fluid_vector);
       fluid_vector.compress(VectorOperation::add);
     }
@@ -487,7 +501,8 @@ namespace ifem
       std::vector<Tensor<1, dim>> node_values(nodes.position.size());
       for (unsigned int i = 0; i < points.size(); ++i)
         for (unsigned int k = weights.start[i]; k < weights.start[i + 1]; ++k)
-          node_values[weights.node[k]] += weights.value[k] * point_forces[i];
+          node_values[nodes.original[weights.node[k]]]
+            += weights.value[k] * point_forces[i];
       add_node_values(node_values, fluid_vector);
     }
 
@@ -505,9 +520,28 @@ namespace ifem
       for (unsigned int i = 0; i < points.size(); ++i)
         for (unsigned int k = weights.start[i]; k < weights.start[i + 1]; ++k)
           for (unsigned int c = 0; c < dim; ++c)
-            node_values[weights.node[k]][c]
+            node_values[nodes.original[weights.node[k]]][c]
               += weights.value[k] * point_values[i];
       add_node_values(node_values, fluid_vector);
+    }
+
+
+
+    template <int dim>
+    void
+    Transfer<dim>::set_periodic_box(const PeriodicBox<dim> &box)
+    {
+      periodic_box = box;
+      mesh_changed = true;
+    }
+
+
+
+    template <int dim>
+    const PeriodicBox<dim> &
+    Transfer<dim>::get_periodic_box() const
+    {
+      return periodic_box;
     }
 
 
@@ -565,7 +599,9 @@ namespace ifem
       std::vector<std::pair<Point<dim>, double>> result;
       for (unsigned int k = weights.start[point]; k < weights.start[point + 1];
            ++k)
-        result.emplace_back(nodes.position[weights.node[k]], weights.value[k]);
+        result.emplace_back(nodes.position[weights.node[k]]
+                              + (points[point] - located[point]),
+                            weights.value[k]);
       return result;
     }
 

@@ -20,3 +20,9 @@ foreach(_np 1 2)
 endforeach()
 # On the fluid solver's own DoFHandler, solution and constraints.
 ifem_add_test(NAME coupling_fluid SOURCE fluid.cc COMPONENTS coupling fluid)
+# Kernel supports across periodic boundaries: reproduction, exact periodic
+# fields, translation by periods, kept totals and adjointness; 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME coupling_periodic SOURCE periodic.cc COMPONENTS coupling
+    MPI ${_np})
+endforeach()

@@ -7,6 +7,8 @@
 #ifndef ifem_coupling_fluid_nodes_h
 #define ifem_coupling_fluid_nodes_h
 
+#include <ifem/base/periodic_box.h>
+
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -84,12 +86,15 @@ namespace ifem
        * FE_Q(1) components from @p first_velocity_component on (InputError
        * naming `Coupling` otherwise). With @p support_radius > 0, also the
        * support boxes |x_d - x_Jd| <= support_radius h_Jd of the owned
-       * nodes.
+       * nodes; with a periodic direction in @p periodic_box, also those of
+       * the periodic images of the owned nodes whose support reaches into
+       * the box (appended after the mesh's nodes, see `original`).
        */
       void
-      reinit(const DoFHandler<dim> &dof_handler,
-             const unsigned int     first_velocity_component,
-             const double           support_radius);
+      reinit(const DoFHandler<dim>  &dof_handler,
+             const unsigned int      first_velocity_component,
+             const double            support_radius,
+             const PeriodicBox<dim> &periodic_box = PeriodicBox<dim>());
 
       unsigned int
       size() const
@@ -111,6 +116,13 @@ namespace ifem
        */
       std::vector<Tensor<1, dim>> h;
       std::vector<bool>           owned;
+      /**
+       * The mesh node each node stands for: itself for the first
+       * n_mesh_nodes, the node it translates for a periodic image (which
+       * has the same DoFs, volume and size at position + a whole period).
+       */
+      std::vector<unsigned int> original;
+      unsigned int              n_mesh_nodes = 0;
       /** The node of each velocity DoF of the first velocity component. */
       std::unordered_map<types::global_dof_index, unsigned int> node_of_dof;
       /**
@@ -128,6 +140,10 @@ namespace ifem
 
       void
       collect(const DoFHandler<dim> &dof_handler);
+
+      void
+      add_periodic_images(const PeriodicBox<dim> &box,
+                          const double            support_radius);
 
       void
       build_support_tree(const double support_radius);

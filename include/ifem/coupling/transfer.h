@@ -139,6 +139,23 @@ namespace ifem
              const std::vector<Point<dim>>   &points,
              const unsigned int               first_velocity_component = 0);
 
+      /**
+       * The periodic directions of the fluid domain (its `Boundary
+       * conditions` of type periodic, make_periodic_box()). A point is then
+       * wrapped into the box by whole periods, and its kernel support
+       * continues across a periodic pair of boundaries through the periodic
+       * images of the fluid nodes: the weights are those of the continued
+       * mesh, whatever period the point is in. The force spread onto a node
+       * of the side whose DoFs are periodicity-constrained goes to their
+       * masters (the constraints' distribute_local_to_global()), so the
+       * total force is kept. The next reinit() rebuilds the fluid data.
+       */
+      void
+      set_periodic_box(const PeriodicBox<dim> &box);
+
+      const PeriodicBox<dim> &
+      get_periodic_box() const;
+
       /** Rebuilds the fluid-mesh data (nodes, volumes, dilations, trees). */
       void
       reinit_mesh(const DoFHandler<dim>           &dof_handler,
@@ -191,7 +208,7 @@ namespace ifem
       unsigned int
       n_points() const;
 
-      /** The points of the last reinit(). */
+      /** The points of the last reinit(), as given (not wrapped). */
       const std::vector<Point<dim>> &
       get_points() const;
 
@@ -208,7 +225,9 @@ namespace ifem
 
       /**
        * The fluid nodes (position) and weights phi_J(x_I) that this rank
-       * contributes to point @p point (all of them on one rank).
+       * contributes to point @p point (all of them on one rank). Across a
+       * periodic boundary a node appears at the image nearest the point as
+       * given, so that sum phi_J x_J = x_I holds for the unwrapped point.
        */
       std::vector<std::pair<Point<dim>, double>>
       local_weights(const unsigned int point) const;
@@ -285,6 +304,9 @@ namespace ifem
       FluidNodes<dim> nodes;
 
       std::vector<Point<dim>> points;
+      /** The points wrapped into the periodic box: where they are located. */
+      std::vector<Point<dim>> located;
+      PeriodicBox<dim>        periodic_box;
       /** Per point: the owning rank; on it, the cell and the unit point. */
       std::vector<unsigned int>                                   owner;
       std::vector<typename DoFHandler<dim>::active_cell_iterator> point_cell;
@@ -298,6 +320,8 @@ namespace ifem
 
       /** The nodes that appear in the rows above. */
       std::vector<unsigned int> used_nodes;
+      /** The mesh nodes that they stand for (their periodic originals). */
+      std::vector<unsigned int> used_mesh_nodes;
     };
   } // namespace coupling
 } // namespace ifem
