@@ -181,11 +181,29 @@ namespace ifem
       using Tree = decltype(pack_rtree_of_indices(
         std::declval<const std::vector<Point<dim>> &>()));
       std::vector<std::unique_ptr<Tree>> trees(solids.size());
+      // Across periodic boundaries: each solid is taken at the period that
+      // holds the centre of its surface's bounding box (so that it stays
+      // continuous), and a pair interacts at every translation by whole
+      // periods (none, the neighbouring images) that brings it within the
+      // cut-off.
+      std::vector<Tensor<1, dim>>   shift_of(solids.size());
+      std::vector<BoundingBox<dim>> boxes(solids.size());
+      for (unsigned int i = 0; i < solids.size(); ++i)
+        if (!solids[i].surface.points.empty())
+          {
+            boxes[i]    = BoundingBox<dim>(solids[i].surface.points);
+            shift_of[i] = this->periodic_box.wrap_shift(boxes[i].center());
+          }
+      std::vector<Tensor<1, dim>> translations(1);
+      for (const auto &t : this->periodic_box.image_shifts())
+        translations.push_back(t);
       for (const auto &[a, b] : solid_pairs)
         {
           const auto &A    = solids[a].surface;
           const auto &B    = solids[b].surface;
           const bool  self = a == b;
+          if (A.size() == 0 || B.size() == 0)
+            continue;
           // faces' node lists sorted, for the self pair's neighbour rule
           std::vector<std::vector<unsigned int>> sorted_nodes;
           if (self)
@@ -200,37 +218,61 @@ namespace ifem
           // dPhi_h/dx_p on both surfaces
           std::vector<Tensor<1, dim>> g_a(A.size()), g_b(B.size());
           std::vector<unsigned int>   near;
-          for (unsigned int p = 0; p < A.size(); ++p)
+          for (const auto &translation : translations)
             {
-              const Point<dim> &x  = A.points[p];
-              Point<dim>        lo = x, hi = x;
+              // B's points as seen from A's frame: y_q + offset
+              const Tensor<1, dim> offset
+                = shift_of[b] - shift_of[a] + translation;
+              const bool image = translation.norm_square() > 0.;
+              // the two boxes apart by more than the cut-off: no pair
+              double gap2 = 0;
               for (unsigned int d = 0; d < dim; ++d)
                 {
-                  lo[d] -= cutoff;
-                  hi[d] += cutoff;
+                  const auto   ba = boxes[a].get_boundary_points();
+                  const auto   bb = boxes[b].get_boundary_points();
+                  const double lo = bb.first[d] + offset[d];
+                  const double hi = bb.second[d] + offset[d];
+                  const double gap
+                    = std::max({0., lo - ba.second[d], ba.first[d] - hi});
+                  gap2 += gap * gap;
                 }
-              near.clear();
-              tree.query(bgi::intersects(BoundingBox<dim>({lo, hi})),
-                         std::back_inserter(near));
-              // a fixed summation order, whatever the tree's
-              std::sort(near.begin(), near.end());
-              for (const unsigned int q : near)
+              if (!(gap2 < cutoff2))
+                continue;
+              // a solid with its own image: every (p, q) pair is met twice
+              // (at t and at -t), so each counts half
+              const double factor = self && image ? 0.5 : 1.;
+              for (unsigned int p = 0; p < A.size(); ++p)
                 {
-                  if (self
-                      && (q <= p
-                          || share_a_node(sorted_nodes[A.point_face[p]],
-                                          sorted_nodes[A.point_face[q]])))
-                    continue;
-                  const Tensor<1, dim> dx = x - B.points[q];
-                  const double         r2 = dx.norm_square();
-                  if (!(r2 < cutoff2) || r2 == 0.)
-                    continue;
-                  const double r = std::sqrt(r2);
-                  const double w = A.weights[p] * B.weights[q];
-                  energy += (phi(r) - phi_c) * w;
-                  const Tensor<1, dim> g = (dphi(r) * w / r) * dx;
-                  g_a[p] += g;
-                  g_b[q] -= g;
+                  const Point<dim> x  = A.points[p] - offset;
+                  Point<dim>       lo = x, hi = x;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    {
+                      lo[d] -= cutoff;
+                      hi[d] += cutoff;
+                    }
+                  near.clear();
+                  tree.query(bgi::intersects(BoundingBox<dim>({lo, hi})),
+                             std::back_inserter(near));
+                  // a fixed summation order, whatever the tree's
+                  std::sort(near.begin(), near.end());
+                  for (const unsigned int q : near)
+                    {
+                      if (self && !image
+                          && (q <= p
+                              || share_a_node(sorted_nodes[A.point_face[p]],
+                                              sorted_nodes[A.point_face[q]])))
+                        continue;
+                      const Tensor<1, dim> dx = x - B.points[q];
+                      const double         r2 = dx.norm_square();
+                      if (!(r2 < cutoff2) || r2 == 0.)
+                        continue;
+                      const double r = std::sqrt(r2);
+                      const double w = factor * A.weights[p] * B.weights[q];
+                      energy += (phi(r) - phi_c) * w;
+                      const Tensor<1, dim> g = (dphi(r) * w / r) * dx;
+                      g_a[p] += g;
+                      g_b[q] -= g;
+                    }
                 }
             }
           distribute(A, g_a, forces[a]);

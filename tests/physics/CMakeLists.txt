@@ -12,3 +12,6 @@ ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_in
 # total force and torque, the flat-gap closed form, bad input
 # (doc/physics.md).
 ifem_add_test(NAME physics_surface_potentials SOURCE surface_potentials.cc COMPONENTS base solid physics)
+# The pair potentials through periodic boundaries: the same as inside the
+# box at the same separation; a disc and its own images.
+ifem_add_test(NAME physics_periodic_potentials SOURCE periodic_potentials.cc COMPONENTS base solid physics)

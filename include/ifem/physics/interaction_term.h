@@ -7,6 +7,7 @@
 #ifndef ifem_physics_interaction_term_h
 #define ifem_physics_interaction_term_h
 
+#include <ifem/base/periodic_box.h>
 #include <ifem/solid/surface_quadrature.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -105,6 +106,20 @@ namespace ifem
       {
         (void)in;
       }
+
+      /**
+       * The periodic directions of the fluid domain (the FSI driver sets
+       * them before the first evaluation): a term that sees them lets the
+       * solids interact with each other's periodic images.
+       */
+      void
+      set_periodic_box(const PeriodicBox<dim> &box)
+      {
+        periodic_box = box;
+      }
+
+    protected:
+      PeriodicBox<dim> periodic_box;
     };
 
     /**
