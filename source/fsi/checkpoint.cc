@@ -103,6 +103,13 @@ namespace ifem
                   out << "\nend_term\n";
                 }
             }
+          // the random state of each solid's re-entry
+          for (const auto &sd : solids)
+            if (sd->re_entry)
+              {
+                out << "re-entry " << sd->name << " ";
+                sd->re_entry->save(out);
+              }
           AssertThrow(out,
                       ExcMessage("fsi: cannot write " + prefix + ".fsi.tmp"));
         }
@@ -196,6 +203,15 @@ namespace ifem
                           + "' is incomplete");
             }
         }
+      for (const auto &sd : solids)
+        if (sd->re_entry)
+          {
+            std::string name;
+            if (!(in >> key >> name) || key != "re-entry" || name != sd->name)
+              throw bad("it does not hold the re-entry state of solid '"
+                        + sd->name + "'");
+            sd->re_entry->load(in);
+          }
       for (unsigned int s = 0; s < solids.size(); ++s)
         {
           SolidData         &sd  = *solids[s];

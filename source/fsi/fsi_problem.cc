@@ -76,6 +76,9 @@ namespace ifem
                                "choose another name for the solid");
           prm.enter_subsection(name);
           solid::Solid<dim>::declare_parameters(prm);
+          prm.enter_subsection("Re-entry");
+          ReEntryParameters::declare_parameters(prm);
+          prm.leave_subsection();
           prm.leave_subsection();
         }
     }
@@ -120,6 +123,9 @@ namespace ifem
             {
               solid::SolidParameters<dim> solid_params;
               solid_params.parse_parameters(prm);
+              prm.enter_subsection("Re-entry");
+              s->re_entry_parameters.parse_parameters(prm);
+              prm.leave_subsection();
               prm.leave_subsection();
               for (const auto &entry : solid_params.set_entries_unused_in_fsi())
                 throw InputError(entry
@@ -405,6 +411,28 @@ namespace ifem
           ns->setup();
         }
       monitors->check_points(ns->get_mapping(), ns->get_dof_handler());
+      {
+        std::vector<std::array<unsigned int, 3>> pairs;
+        for (const auto &bc : fluid_params.boundary_conditions)
+          if (bc.type == fluid::BoundaryCondition::Type::periodic)
+            pairs.push_back(
+              {{bc.ids[0], bc.periodic_id, bc.periodic_direction}});
+        periodic_box = make_periodic_box(ns->get_triangulation(), pairs);
+        for (auto &s : solids)
+          {
+            s->nodes->set_periodic_box(periodic_box);
+            s->qpoints->set_periodic_box(periodic_box);
+          }
+        for (auto &term : interaction_terms)
+          term->set_periodic_box(periodic_box);
+        for (auto &s : solids)
+          if (s->re_entry_parameters.active())
+            s->re_entry
+              = std::make_unique<ReEntry<dim>>(s->re_entry_parameters,
+                                               s->name,
+                                               ns->get_triangulation(),
+                                               periodic_box);
+      }
       setup_solids();
       if (!params.checkpoint.restart)
         base_level = ns->get_triangulation().n_global_levels() - 1;
@@ -522,6 +550,7 @@ namespace ifem
         }
       for (unsigned int i = 0; i < solids.size(); ++i)
         solids[i]->v = result.velocities[i];
+      re_enter_solids();
       end_interaction_step();
       // the fluid time derivative for the monitors' variational force
       time_derivative = ns->get_time_derivative();
@@ -550,11 +579,24 @@ namespace ifem
         c = 2. * solids.front()->nodes->get_dilation_factor();
       std::vector<std::vector<Point<dim>>> x;
       std::vector<BoundingBox<dim>>        boxes;
+      // across a periodic boundary: the nodes wrapped into the box, and
+      // the distance to the nearest image of a node
+      const bool periodic = periodic_box.any();
       for (const auto &s : solids)
         {
           x.push_back(s->solid->current_positions());
+          for (auto &p : x.back())
+            p = periodic_box.wrap(p);
           boxes.emplace_back(x.back());
         }
+      const auto distance = [&](const Point<dim> &p, const Point<dim> &c) {
+        Tensor<1, dim> d = p - c;
+        for (unsigned int k = 0; k < dim; ++k)
+          if (periodic_box.periodic[k])
+            d[k] -= periodic_box.period(k)
+                    * std::round(d[k] / periodic_box.period(k));
+        return d.norm();
+      };
       // a cell is near a solid if a solid node lies within band kernel
       // radii (of the target level's cell size) plus half the cell
       const auto near = [&](const auto &cell) {
@@ -567,10 +609,10 @@ namespace ifem
           {
             BoundingBox<dim> b = boxes[i];
             b.extend(r);
-            if (!b.point_inside(centre))
+            if (!periodic && !b.point_inside(centre))
               continue;
             for (const auto &p : x[i])
-              if (p.distance(centre) < r)
+              if (distance(p, centre) < r)
                 return true;
           }
         return false;

@@ -5,6 +5,7 @@
 
 #include <ifem/coupling/transfer.h>
 #include <ifem/fsi/fsi_problem.h>
+#include <ifem/fsi/re_entry.h>
 #include <ifem/physics/force_term.h>
 #include <ifem/solid/solid.h>
 
@@ -72,6 +73,9 @@ namespace ifem
       Vector<double> u_old;
       /** implicit: the elastic force f_int(P_s) at d^n, per node. */
       std::vector<Tensor<1, dim>> elastic_force_n;
+      /** `<name>/Re-entry` and its rule (null without a boundary). */
+      ReEntryParameters             re_entry_parameters;
+      std::unique_ptr<ReEntry<dim>> re_entry;
       /** Power of the last step: sum f.v_s and F.v. */
       double power_solid = 0, power_fluid = 0;
     };

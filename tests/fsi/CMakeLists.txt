@@ -4,6 +4,13 @@ foreach(_np 1 2)
   ifem_add_test(NAME fsi_passive_tracer SOURCE passive_tracer.cc
     COMPONENTS fsi MPI ${_np})
 endforeach()
+# A passive disc carried through the boundaries of a doubly periodic box
+# comes back to its start after one period (exact path and area), on the
+# uniform mesh and refined near the disc; 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_periodic_tracer SOURCE periodic_tracer.cc
+    COMPONENTS fsi MPI ${_np})
+endforeach()
 # Momentum of fluid + solid in a periodic box: zero while a deformed disc
 # relaxes, (rho_s - rho_f) V0 g t under gravity.
 ifem_add_test(NAME fsi_momentum SOURCE momentum.cc COMPONENTS fsi)
@@ -260,3 +267,11 @@ ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-2" --set "Time stepping/End time=0.2"
     --set "Output/Output directory=stability_flag_implicit")
+# Re-entry of a disc through the opposite boundary: mirrored through a
+# periodic boundary and at a margin from a wall, exactly; random positions
+# reproducible by seed, redrawn clear of another disc; the random state in
+# save / load; bad input. 1 and 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_re_entry SOURCE re_entry.cc COMPONENTS fsi
+    MPI ${_np})
+endforeach()

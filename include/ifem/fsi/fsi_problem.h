@@ -9,6 +9,7 @@
 #define ifem_fsi_fsi_problem_h
 
 #include <ifem/base/parameters.h>
+#include <ifem/base/periodic_box.h>
 #include <ifem/base/time_stepping.h>
 #include <ifem/coupling/parameters.h>
 #include <ifem/fluid/parameters.h>
@@ -285,6 +286,13 @@ namespace ifem
       /** Sets the transfers of every solid to its current positions. */
       void
       locate_solids();
+      /**
+       * Translates the solids that have left through their `Re-entry`
+       * boundary to the opposite one (re_entry.cc); once per accepted
+       * step, at x^{n+1}.
+       */
+      void
+      re_enter_solids();
       /** @} */
 
       /** Throws SolverFailure if a node of @p s is too fast or not finite. */
@@ -350,6 +358,11 @@ namespace ifem
                           interaction_terms;
       std::vector<double> interaction_energies;
       Tensor<1, dim>      gravity;
+      /**
+       * The fluid's periodic directions; the solids' positions stay
+       * unwrapped (continuous) across them.
+       */
+      PeriodicBox<dim> periodic_box;
       /** The initial finest level of the fluid mesh. */
       unsigned int base_level = 0;
       /** `FSI/Force solids`: indices of the solids in drag and lift. */
