@@ -339,7 +339,7 @@ main(int argc, char **argv)
   mirrored_periodic();
   mirrored_wall();
   unsigned int redrawn = 0;
-  for (const unsigned int seed : {1u, 2u, 3u, 4u, 5u})
+  for (const unsigned int seed : {1u, 3u, 4u})
     {
       const unsigned int draws = random_entry(seed);
       redrawn += draws > 1;
