@@ -20,3 +20,6 @@ ifem_add_test(NAME physics_electrokinetic_terms SOURCE electrokinetic_terms.cc C
 # from a circle's polygon against closed forms, bad input (doc/physics.md).
 ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics)
 ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics MPI 2)
+# The pair potentials through periodic boundaries: the same as inside the
+# box at the same separation; a disc and its own images.
+ifem_add_test(NAME physics_periodic_potentials SOURCE periodic_potentials.cc COMPONENTS base solid physics)
