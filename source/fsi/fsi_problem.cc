@@ -137,6 +137,14 @@ namespace ifem
             {
               throw InputError(name + "/" + e.what());
             }
+          s->rigid = std::find(params.rigid_solids.begin(),
+                               params.rigid_solids.end(),
+                               name)
+                     != params.rigid_solids.end();
+          if (s->rigid && s->solid->has_clamped_components())
+            throw InputError(name
+                             + "/Solid/Dirichlet boundaries: a rigid solid "
+                               "(FSI/Rigid solids) cannot be held");
           s->nodes = std::make_unique<coupling::Transfer<dim>>(coupling_params);
           s->qpoints
             = std::make_unique<coupling::Transfer<dim>>(coupling_params);
@@ -329,7 +337,9 @@ namespace ifem
           // the fluid's
           s->solid->initialize_dynamics();
           s->volume_0 = s->solid->reference_volume();
-          s->u_old    = s->solid->displacement();
+          if (s->rigid)
+            s->rigid_weights = s->solid->lumped_mass();
+          s->u_old = s->solid->displacement();
           if (params.spreads_mass())
             {
               const std::vector<double> row_sum = s->solid->lumped_mass();
@@ -520,8 +530,10 @@ namespace ifem
           s->u_old = s->u_start;
           s->v_old = s->v;
         }
+      // a rigid solid's velocity is its rigid field at x^{n+1}
       for (unsigned int i = 0; i < solids.size(); ++i)
-        solids[i]->v = result.velocities[i];
+        solids[i]->v = solids[i]->rigid ? solids[i]->solid->nodal_velocities()
+                                        : result.velocities[i];
       end_interaction_step();
       // the fluid time derivative for the monitors' variational force
       time_derivative = ns->get_time_derivative();

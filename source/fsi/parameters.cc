@@ -162,6 +162,26 @@ namespace ifem
                         "made of those boundaries and these solids (a flag "
                         "clamped to a cylinder). Needs Monitors/Force "
                         "boundary ids.");
+      prm.declare_entry("Rigid solids",
+                        "",
+                        Patterns::Anything(),
+                        "Names (of Solids) whose velocity is constrained "
+                        "to rigid-body motion: the mass-weighted projection "
+                        "of the interpolated velocity onto translation and "
+                        "rotation, an exact rigid position update (shape "
+                        "and volume kept), and a penalty on the non-rigid "
+                        "part of the fluid velocity under the solid inside "
+                        "the fluid solve. explicit and semi-implicit "
+                        "coupling; the solid may not be held by Dirichlet "
+                        "boundaries.");
+      prm.declare_entry("Rigid penalty",
+                        "100",
+                        Patterns::Double(0.),
+                        "beta of the rigidity constraint: the penalty per "
+                        "node is beta w_a (rho_f / dt + mu / l^2), w_a = int "
+                        "N_a dOmega_0, l = (V / number of nodes)^(1/dim); "
+                        "the non-rigid part of the fluid velocity under "
+                        "the solid falls like 1 / beta.");
       prm.declare_entry("Gravity",
                         "0, 0, 0",
                         Patterns::List(Patterns::Double(), 2, 3),
@@ -202,6 +222,8 @@ namespace ifem
       prm.enter_subsection("FSI");
       solids            = split_names(prm.get("Solids"));
       force_solids      = split_names(prm.get("Force solids"));
+      rigid_solids      = split_names(prm.get("Rigid solids"));
+      rigid_penalty     = prm.get_double("Rigid penalty");
       scheme            = coupling_scheme_from_name(prm.get("Coupling scheme"));
       heun_update       = prm.get("Position update") == "heun";
       excess_convection = prm.get_bool("Excess convection");
@@ -226,6 +248,23 @@ namespace ifem
         if (std::find(solids.begin(), solids.end(), name) == solids.end())
           throw InputError("FSI/Force solids: '" + name
                            + "' is not one of FSI/Solids");
+      check_unique(rigid_solids, "FSI/Rigid solids");
+      for (const auto &name : rigid_solids)
+        if (std::find(solids.begin(), solids.end(), name) == solids.end())
+          throw InputError("FSI/Rigid solids: '" + name
+                           + "' is not one of FSI/Solids");
+      if (!rigid_solids.empty()
+          && (scheme == CouplingScheme::implicit
+              || scheme == CouplingScheme::subiterated))
+        throw InputError("FSI/Rigid solids: Coupling scheme = "
+                         + coupling_scheme_name(scheme)
+                         + " does not support rigid solids (explicit or "
+                           "semi-implicit do)");
+      if (!rigid_solids.empty() && !(rigid_penalty > 0))
+        throw InputError("FSI/Rigid penalty must be positive");
+      if (rigid_solids.empty() && rigid_penalty != 100.)
+        throw InputError("FSI/Rigid penalty: set, but FSI/Rigid solids is "
+                         "empty; remove the entry");
       if (g.size() < dim)
         throw InputError("FSI/Gravity: needs " + std::to_string(dim)
                          + " components");

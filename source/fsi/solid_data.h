@@ -72,6 +72,15 @@ namespace ifem
       Vector<double> u_old;
       /** implicit: the elastic force f_int(P_s) at d^n, per node. */
       std::vector<Tensor<1, dim>> elastic_force_n;
+      /**
+       * `FSI/Rigid solids`: whether the solid is rigid, its nodal masses
+       * w_a = int N_a dOmega_0 (the projection's weights), and the
+       * W-norm of the non-rigid part of the last interpolated velocity
+       * over that of the velocity.
+       */
+      bool                rigid = false;
+      std::vector<double> rigid_weights;
+      double              rigid_deviation = 0;
       /** Power of the last step: sum f.v_s and F.v. */
       double power_solid = 0, power_fluid = 0;
     };

@@ -39,6 +39,7 @@ namespace ifem
       for (auto &s : solids) // Eq. 13a at x^n with a^n and grad v^n
         compute_fsi_force(*s, lagged_acceleration(*s));
       ns->set_external_force(spread_forces()); // Eq. 13b
+      set_rigid_constraint();
       {
         TimerOutput::Scope scope(timer, "fluid: solve (13c-d)");
         add_iterations(result, ns->advance());
@@ -62,6 +63,7 @@ namespace ifem
         compute_fsi_force(*s, excess_acceleration(*s));
       ns->set_external_force(spread_forces()); // Eq. 13b
       apply_masses();
+      set_rigid_constraint();
       {
         TimerOutput::Scope scope(timer, "fluid: solve (13c-d)");
         add_iterations(result, ns->advance());

@@ -129,6 +129,8 @@ namespace ifem
                    std::abs(s.power_fluid - s.power_solid));
       st.add_value(N + "_kinetic_energy", kinetic);
       st.add_value(N + "_strain_energy", s.solid->strain_energy());
+      if (s.rigid)
+        record_rigid_statistics(s);
       for (const auto &m : s.solid->monitor_points())
         {
           const Tensor<1, dim> u = s.solid->point_displacement(m.point);

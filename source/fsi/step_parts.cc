@@ -248,6 +248,8 @@ namespace ifem
               for (unsigned int d = 0; d < dim; ++d)
                 if (solids[i]->fixed()[n][d])
                   v[i][n][d] = 0.;
+            if (solids[i]->rigid)
+              project_rigid(*solids[i], v[i]);
           }
       }
       for (unsigned int i = 0; i < solids.size(); ++i)
@@ -297,7 +299,9 @@ namespace ifem
       for (unsigned int i = 0; i < solids.size(); ++i)
         {
           SolidData &s = *solids[i];
-          if (params.scheme == CouplingScheme::implicit)
+          if (s.rigid)
+            move_rigid(s, v[i]);
+          else if (params.scheme == CouplingScheme::implicit)
             // the rule the force used: d_base + c I u
             s.solid->set_displacement(elastic_term->displacement(i, v[i]));
           else
@@ -310,7 +314,8 @@ namespace ifem
                     u[s.node_dofs()[n][d]] += dt * v[i][n][d];
               s.solid->set_displacement(u);
             }
-          s.solid->set_nodal_velocities(v[i]);
+          if (!s.rigid)
+            s.solid->set_nodal_velocities(v[i]);
           const double jmin = s.solid->min_jacobian();
           if (!(jmin > 0))
             throw SolverFailure("an element of solid '" + s.name

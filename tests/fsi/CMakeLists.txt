@@ -260,3 +260,20 @@ ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-2" --set "Time stepping/End time=0.2"
     --set "Output/Output directory=stability_flag_implicit")
+# Rigid solids (FSI/Rigid solids; doc/fsi.md, "Rigid solids"): the rigid
+# projection and motion; a free rigid disc in plane Couette flow turns at
+# half the shear rate (1 %); two rigid discs under a Morse attraction settle
+# at the zero of the pair force of two exact circles (1 %); restart; bad
+# input. 1 and 2 ranks for the flows.
+ifem_add_test(NAME fsi_rigid_projection SOURCE rigid.cc COMPONENTS fsi
+  PROGRAM fsi_rigid ARGS projection)
+foreach(_np 1 2)
+  foreach(_mode shear morse)
+    ifem_add_test(NAME fsi_rigid_${_mode} SOURCE rigid.cc COMPONENTS fsi
+      PROGRAM fsi_rigid MPI ${_np} ARGS ${_mode})
+  endforeach()
+endforeach()
+ifem_add_test(NAME fsi_rigid_restart SOURCE rigid.cc COMPONENTS fsi
+  PROGRAM fsi_rigid ARGS restart)
+ifem_add_test(NAME fsi_rigid_bad_input SOURCE rigid.cc COMPONENTS fsi
+  PROGRAM fsi_rigid ARGS bad-input)

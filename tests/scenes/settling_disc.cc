@@ -13,7 +13,8 @@
 //     settling velocity at the end within TOL (relative) of Faxen's
 //     terminal velocity (rho_s - rho_f) g pi r^2 / (D / U), and terminal:
 //     it changed by less than 3 % (`--terminal RTOL`: RTOL) of itself over
-//     the last 20 % of the run;
+//     the last 20 % of the run; its area kept to 1e-3 (`--area TOL`:
+//     max |dV/V| over the run below TOL);
 //     each `--expect T=U:RTOL` also checks the settling velocity at the
 //     step nearest to time T against the set-up's own value U (relative
 //     tolerance RTOL).
@@ -27,6 +28,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -64,14 +66,14 @@ main(int argc, char **argv)
   AssertThrow(argc >= 4 && argc % 2 == 0,
               ExcMessage("usage: settling_disc frame|ifem PRM TOL [--set "
                          "entry=value ...] [--expect T=U:RTOL ...] "
-                         "[--terminal RTOL]"));
+                         "[--terminal RTOL] [--area TOL]"));
   const std::string                                mode = argv[1];
   const double                                     tol  = std::stod(argv[3]);
   std::vector<std::pair<std::string, std::string>> overrides
     = {{"Output/Output directory", "results"},
        {"Output/Write fields", "false"}};
   std::vector<std::string> expectations, drag_expectations;
-  double                   terminal = 0.03;
+  double                   terminal = 0.03, area = -1;
   for (int i = 4; i + 1 < argc; i += 2)
     {
       const std::string a = argv[i + 1];
@@ -88,6 +90,11 @@ main(int argc, char **argv)
       if (std::string(argv[i]) == "--terminal")
         {
           terminal = std::stod(a);
+          continue;
+        }
+      if (std::string(argv[i]) == "--area")
+        {
+          area = std::stod(a);
           continue;
         }
       const auto eq = a.find('=');
@@ -178,6 +185,15 @@ main(int argc, char **argv)
                               st["disc_volume_change"].back(),
                               0.,
                               1e-3);
+      if (area >= 0)
+        {
+          double dV = 0;
+          for (const double x : st["disc_volume_change"])
+            dV = std::max(dV, std::abs(x));
+          std::cout << "max |dV/V| " << (dV <= area ? "below " : "")
+                    << (dV <= area ? area : dV) << std::endl;
+          ifem_tests::check_close("max |dV/V|", dV, 0., area);
+        }
       for (const auto &e : expectations)
         {
           const auto   eq = e.find('='), colon = e.find(':');

@@ -64,6 +64,8 @@ namespace ifem
 
     template <int dim>
     class ImplicitElasticity;
+    template <int dim>
+    class RigidConstraint;
 
     /**
      * Runs one IFEM scene.
@@ -279,6 +281,33 @@ namespace ifem
        */
       void
       move_solids(const std::vector<std::vector<Tensor<1, dim>>> &v);
+      /**
+       * @name Rigid solids (rigid_solids.cc; doc/fsi.md, "Rigid solids")
+       */
+      /** @{ */
+      /**
+       * Installs the rigidity constraint (RigidConstraint) of the rigid
+       * solids at their current positions in the fluid's next solve.
+       */
+      void
+      set_rigid_constraint();
+      /**
+       * Replaces the interpolated nodal velocities @p v of rigid solid
+       * @p s by their rigid projection; records the non-rigid part.
+       */
+      void
+      project_rigid(SolidData &s, std::vector<Tensor<1, dim>> &v) const;
+      /**
+       * The exact rigid motion of @p s over the step from x^n with the
+       * rigid projection of @p v at x^n; the nodal velocities of the
+       * rigid field at x^{n+1}.
+       */
+      void
+      move_rigid(SolidData &s, const std::vector<Tensor<1, dim>> &v);
+      /** The rigid columns of record_solid_statistics(). */
+      void
+      record_rigid_statistics(const SolidData &s);
+      /** @} */
       /** Back to the configuration at t^n (after a failure). */
       void
       restore_solids();
@@ -357,7 +386,9 @@ namespace ifem
       /** 2 / (rho U^2 A) of the monitors' coefficients. */
       double coefficient_scale = 0;
       /** The implicit scheme's coupling term (set anew every step). */
-      std::shared_ptr<ImplicitElasticity<dim>>  elastic_term;
+      std::shared_ptr<ImplicitElasticity<dim>> elastic_term;
+      /** The rigidity constraint of the rigid solids (set every step). */
+      std::shared_ptr<RigidConstraint<dim>>     rigid_term;
       std::unique_ptr<fluid::NavierStokes<dim>> ns;
       std::unique_ptr<fluid::Monitors<dim>>     monitors;
       std::vector<std::unique_ptr<SolidData>>   solids;

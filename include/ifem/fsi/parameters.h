@@ -96,6 +96,13 @@ namespace ifem
       unsigned int refinement_levels   = 0;
       unsigned int refinement_interval = 1;
       double       refinement_band     = 2;
+      /**
+       * `FSI/Rigid solids`: names among #solids whose velocity is
+       * constrained to rigid-body motion (doc/fsi.md, "Rigid solids"), and
+       * `FSI/Rigid penalty`, the factor beta of the constraint's penalty.
+       */
+      std::vector<std::string> rigid_solids;
+      double                   rigid_penalty = 100;
       /** `FSI/Wall repulsion stiffness` and `distance` (0: off / auto). */
       double wall_stiffness = 0, wall_distance = 0;
       /** `Output/Checkpoint interval` and `Output/Restart`. */

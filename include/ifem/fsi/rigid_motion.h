@@ -1,0 +1,146 @@
+/**
+ * @file
+ * Rigid solids (`FSI/Rigid solids`, doc/fsi.md, "Rigid solids"): the
+ * mass-weighted projection of nodal velocities onto rigid-body motion, the
+ * exact rigid position update, and the rigidity constraint on the fluid
+ * (RigidConstraint, a fluid::CouplingTerm).
+ */
+#ifndef ifem_fsi_rigid_motion_h
+#define ifem_fsi_rigid_motion_h
+
+#include <ifem/fluid/navier_stokes.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/base/types.h>
+
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace ifem
+{
+  namespace coupling
+  {
+    template <int dim>
+    class Transfer;
+  }
+
+  namespace fsi
+  {
+    using namespace dealii;
+
+    /**
+     * A rigid-body velocity field v(x) = V + omega x (x - c): the centroid
+     * c, its velocity V and the angular velocity omega (2d: the scalar
+     * omega_z in omega[0]; 3d: the vector).
+     */
+    template <int dim>
+    struct RigidVelocity
+    {
+      static constexpr int   n_rotations = dim == 2 ? 1 : 3;
+      Point<dim>             centroid;
+      Tensor<1, dim>         velocity;
+      Tensor<1, n_rotations> omega;
+
+      /** v(x). */
+      Tensor<1, dim>
+      at(const Point<dim> &x) const;
+    };
+
+    /**
+     * The rigid field nearest to the nodal velocities @p v at the nodes
+     * @p x in the norm sum_a w_a |v_a - v(x_a)|^2 with the nodal masses
+     * @p w (positive): c = sum w_a x_a / sum w_a, V = sum w_a v_a / sum
+     * w_a, and omega from the angular momentum about c, L = sum w_a r_a x
+     * v_a = J omega with the inertia J = sum w_a (|r_a|^2 1 - r_a r_a)
+     * (2d: the scalar sum w_a |r_a|^2). It keeps the momentum and the
+     * angular momentum of @p v; v - v(x) is W-orthogonal to every rigid
+     * field, so its nodal force w_a (v_a - v(x_a)) has no net force and
+     * no torque.
+     */
+    template <int dim>
+    RigidVelocity<dim>
+    rigid_projection(const std::vector<Point<dim>>     &x,
+                     const std::vector<Tensor<1, dim>> &v,
+                     const std::vector<double>         &w);
+
+    /**
+     * The positions after a time @p dt of rigid motion with @p rv from
+     * @p x: c + dt V + R(dt omega) (x - c), R the exact rotation (2d: by
+     * the angle dt omega; 3d: Rodrigues' formula about omega / |omega| by
+     * dt |omega|). Distances between the nodes are kept to round-off.
+     */
+    template <int dim>
+    std::vector<Point<dim>>
+    rigid_move(const std::vector<Point<dim>> &x,
+               const RigidVelocity<dim>      &rv,
+               const double                   dt);
+
+    /**
+     * The rigidity constraint of the rigid solids of one time step: a
+     * penalty on the non-rigid part of the fluid velocity interpolated at
+     * their nodes, inside the fluid's Newton solve,
+     *   F(u) = -S^T K (1 - P) I u,
+     * with I the interpolation at the nodes x^n (S = I^T spreads), P the
+     * rigid projection (rigid_projection(), linear in the nodal
+     * velocities) and K = diag(k_a), k_a = kappa w_a. K (1 - P) = kappa
+     * W (1 - P) is symmetric positive semi-definite with the rigid fields
+     * as its null space: the force dissipates power, drives the fluid
+     * under the solid towards a rigid motion, and has no net force and no
+     * torque (with a kernel that reproduces linear fields), so it leaves
+     * the solid's momentum to the other forces. F is linear in u; its
+     * Jacobian -S^T K (1 - P) I is one dense block per solid on the fluid
+     * DoFs its nodes' kernels touch, computed once in add_solid().
+     */
+    template <int dim>
+    class RigidConstraint : public fluid::CouplingTerm<dim>
+    {
+    public:
+      /** Removes all solids (before the next step's add_solid()). */
+      void
+      clear();
+
+      /**
+       * Adds a rigid solid: its transfer @p nodes located at the nodes
+       * @p x (collective: the weights are gathered from all ranks), the
+       * nodal masses @p w and the penalty @p kappa (per unit mass and
+       * time).
+       */
+      void
+      add_solid(const coupling::Transfer<dim> &nodes,
+                const std::vector<Point<dim>> &x,
+                const std::vector<double>     &w,
+                const double                   kappa);
+
+      /** Whether no solid was added. */
+      bool
+      empty() const;
+
+      /** One group per solid: all fluid DoFs its nodes' kernels touch. */
+      std::vector<std::vector<types::global_dof_index>>
+      coupling_groups() const override;
+
+      /** The blocks of all solids, on rank 0. */
+      void
+      blocks(const TrilinosWrappers::MPI::Vector &u,
+             const bool                           jacobian,
+             std::vector<fluid::CouplingBlock>   &out) override;
+
+    private:
+      struct Entry
+      {
+        std::vector<types::global_dof_index> dofs;
+        /** d F / d u on dofs (symmetric). */
+        FullMatrix<double> jacobian;
+      };
+      std::vector<Entry> entries;
+      bool               is_root = true;
+    };
+  } // namespace fsi
+} // namespace ifem
+
+#endif

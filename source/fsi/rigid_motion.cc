@@ -1,0 +1,287 @@
+// Rigid-body projection, the exact rigid position update and the rigidity
+// constraint term (include/ifem/fsi/rigid_motion.h).
+#include <ifem/coupling/transfer.h>
+#include <ifem/fsi/rigid_motion.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <map>
+
+namespace ifem
+{
+  namespace fsi
+  {
+    namespace
+    {
+      /** omega x r (2d: omega_z e_z x r). */
+      template <int dim>
+      Tensor<1, dim>
+      rotation_velocity(const Tensor<1, RigidVelocity<dim>::n_rotations> &omega,
+                        const Tensor<1, dim>                             &r)
+      {
+        Tensor<1, dim> v;
+        if constexpr (dim == 2)
+          {
+            v[0] = -omega[0] * r[1];
+            v[1] = omega[0] * r[0];
+          }
+        else
+          v = cross_product_3d(omega, r);
+        return v;
+      }
+
+      /**
+       * The rigid modes at the node offsets r_a from the centroid: the dim
+       * translations e_d, then the rotations (2d: e_z x r; 3d: e_k x r),
+       * as phi[mode](a, d).
+       */
+      template <int dim>
+      double
+      mode_value(const unsigned int    mode,
+                 const Tensor<1, dim> &r,
+                 const unsigned int    d)
+      {
+        if (mode < dim)
+          return mode == d ? 1. : 0.;
+        Tensor<1, RigidVelocity<dim>::n_rotations> e;
+        e[mode - dim] = 1.;
+        return rotation_velocity<dim>(e, r)[d];
+      }
+    } // namespace
+
+    template <int dim>
+    Tensor<1, dim>
+    RigidVelocity<dim>::at(const Point<dim> &x) const
+    {
+      return velocity + rotation_velocity<dim>(omega, x - centroid);
+    }
+
+    template <int dim>
+    RigidVelocity<dim>
+    rigid_projection(const std::vector<Point<dim>>     &x,
+                     const std::vector<Tensor<1, dim>> &v,
+                     const std::vector<double>         &w)
+    {
+      AssertDimension(x.size(), v.size());
+      AssertDimension(x.size(), w.size());
+      RigidVelocity<dim> rv;
+      double             mass = 0;
+      Tensor<1, dim>     c;
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          mass += w[a];
+          c += w[a] * x[a];
+          rv.velocity += w[a] * v[a];
+        }
+      rv.centroid = Point<dim>(c / mass);
+      rv.velocity /= mass;
+      if constexpr (dim == 2)
+        {
+          double L = 0, J = 0;
+          for (unsigned int a = 0; a < x.size(); ++a)
+            {
+              const Tensor<1, dim> r = x[a] - rv.centroid;
+              L += w[a] * (r[0] * v[a][1] - r[1] * v[a][0]);
+              J += w[a] * r.norm_square();
+            }
+          rv.omega[0] = L / J;
+        }
+      else
+        {
+          Tensor<1, 3> L;
+          Tensor<2, 3> J;
+          for (unsigned int a = 0; a < x.size(); ++a)
+            {
+              const Tensor<1, dim> r = x[a] - rv.centroid;
+              L += w[a] * cross_product_3d(r, v[a]);
+              J += w[a]
+                   * (r.norm_square() * unit_symmetric_tensor<3>()
+                      - outer_product(r, r));
+            }
+          rv.omega = invert(J) * L;
+        }
+      return rv;
+    }
+
+    template <int dim>
+    std::vector<Point<dim>>
+    rigid_move(const std::vector<Point<dim>> &x,
+               const RigidVelocity<dim>      &rv,
+               const double                   dt)
+    {
+      std::vector<Point<dim>> y(x.size());
+      const Point<dim>        c_new = rv.centroid + dt * rv.velocity;
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          const Tensor<1, dim> r = x[a] - rv.centroid;
+          Tensor<1, dim>       Rr;
+          if constexpr (dim == 2)
+            {
+              const double t = dt * rv.omega[0];
+              Rr[0]          = std::cos(t) * r[0] - std::sin(t) * r[1];
+              Rr[1]          = std::sin(t) * r[0] + std::cos(t) * r[1];
+            }
+          else
+            {
+              const double t = dt * rv.omega.norm();
+              if (t == 0.)
+                Rr = r;
+              else
+                {
+                  const Tensor<1, 3> k = rv.omega / rv.omega.norm();
+                  Rr = std::cos(t) * r + std::sin(t) * cross_product_3d(k, r)
+                       + (1. - std::cos(t)) * (k * r) * k;
+                }
+            }
+          y[a] = c_new + Rr;
+        }
+      return y;
+    }
+
+    template <int dim>
+    void
+    RigidConstraint<dim>::clear()
+    {
+      entries.clear();
+    }
+
+    template <int dim>
+    bool
+    RigidConstraint<dim>::empty() const
+    {
+      return entries.empty();
+    }
+
+    template <int dim>
+    void
+    RigidConstraint<dim>::add_solid(const coupling::Transfer<dim> &nodes,
+                                    const std::vector<Point<dim>> &x,
+                                    const std::vector<double>     &w,
+                                    const double                   kappa)
+    {
+      is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+      const auto weights = nodes.gather_dof_weights();
+      AssertDimension(weights.size(), x.size());
+      AssertDimension(w.size(), x.size());
+
+      // the columns: every fluid DoF a node's kernel touches
+      std::map<types::global_dof_index, unsigned int> column;
+      for (const auto &node : weights)
+        for (const auto &p : node)
+          for (unsigned int d = 0; d < dim; ++d)
+            column.emplace(p.first[d], 0);
+      Entry e;
+      for (auto &p : column)
+        {
+          p.second = e.dofs.size();
+          e.dofs.push_back(p.first);
+        }
+      const unsigned int n = e.dofs.size();
+
+      // G = Phi^T W Phi is diagonal in the modes about the centroid up to
+      // the 3d inertia block
+      constexpr unsigned int n_modes = dim + RigidVelocity<dim>::n_rotations;
+      double                 mass    = 0;
+      Tensor<1, dim>         c;
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          mass += w[a];
+          c += w[a] * x[a];
+        }
+      c /= mass;
+      FullMatrix<double> G(n_modes, n_modes);
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          const Tensor<1, dim> r = x[a] - Point<dim>(c);
+          for (unsigned int i = 0; i < n_modes; ++i)
+            for (unsigned int j = 0; j < n_modes; ++j)
+              for (unsigned int d = 0; d < dim; ++d)
+                G(i, j)
+                  += w[a] * mode_value<dim>(i, r, d) * mode_value<dim>(j, r, d);
+        }
+      FullMatrix<double> G_inv(n_modes, n_modes);
+      G_inv.invert(G);
+
+      // A = I^T W I and C = I^T W Phi
+      FullMatrix<double> A(n, n), C(n, n_modes);
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          const Tensor<1, dim> r = x[a] - Point<dim>(c);
+          for (unsigned int d = 0; d < dim; ++d)
+            for (const auto &p : weights[a])
+              {
+                const unsigned int j  = column[p.first[d]];
+                const double       wj = w[a] * p.second;
+                for (const auto &q : weights[a])
+                  A(j, column[q.first[d]]) += wj * q.second;
+                for (unsigned int m = 0; m < n_modes; ++m)
+                  C(j, m) += wj * mode_value<dim>(m, r, d);
+              }
+        }
+      // -kappa (A - C G^-1 C^T)
+      FullMatrix<double> CG(n, n_modes);
+      C.mmult(CG, G_inv);
+      e.jacobian = A;
+      CG.mTmult(A, C); // A = C G^-1 C^T
+      e.jacobian.add(-1., A);
+      e.jacobian *= -kappa;
+      entries.push_back(std::move(e));
+    }
+
+    template <int dim>
+    std::vector<std::vector<types::global_dof_index>>
+    RigidConstraint<dim>::coupling_groups() const
+    {
+      std::vector<std::vector<types::global_dof_index>> groups;
+      if (is_root)
+        for (const auto &e : entries)
+          groups.push_back(e.dofs);
+      return groups;
+    }
+
+    template <int dim>
+    void
+    RigidConstraint<dim>::blocks(const TrilinosWrappers::MPI::Vector &u,
+                                 const bool                           jacobian,
+                                 std::vector<fluid::CouplingBlock>   &out)
+    {
+      if (!is_root)
+        return;
+      for (const auto &e : entries)
+        {
+          fluid::CouplingBlock b;
+          b.dofs = e.dofs;
+          Vector<double> u_e(e.dofs.size());
+          for (unsigned int k = 0; k < e.dofs.size(); ++k)
+            u_e(k) = u(e.dofs[k]);
+          b.force.reinit(e.dofs.size());
+          e.jacobian.vmult(b.force, u_e);
+          if (jacobian)
+            b.jacobian = e.jacobian;
+          out.push_back(std::move(b));
+        }
+    }
+
+    template struct RigidVelocity<2>;
+    template struct RigidVelocity<3>;
+    template RigidVelocity<2>
+    rigid_projection(const std::vector<Point<2>> &,
+                     const std::vector<Tensor<1, 2>> &,
+                     const std::vector<double> &);
+    template RigidVelocity<3>
+    rigid_projection(const std::vector<Point<3>> &,
+                     const std::vector<Tensor<1, 3>> &,
+                     const std::vector<double> &);
+    template std::vector<Point<2>>
+    rigid_move(const std::vector<Point<2>> &,
+               const RigidVelocity<2> &,
+               const double);
+    template std::vector<Point<3>>
+    rigid_move(const std::vector<Point<3>> &,
+               const RigidVelocity<3> &,
+               const double);
+    template class RigidConstraint<2>;
+    template class RigidConstraint<3>;
+  } // namespace fsi
+} // namespace ifem
