@@ -144,13 +144,14 @@ namespace ifem
     RigidConstraint<dim>::clear()
     {
       entries.clear();
+      n_solids = 0;
     }
 
     template <int dim>
     bool
     RigidConstraint<dim>::empty() const
     {
-      return entries.empty();
+      return n_solids == 0;
     }
 
     template <int dim>
@@ -161,9 +162,13 @@ namespace ifem
                                     const double                   kappa)
     {
       is_root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+      ++n_solids;
       const auto weights = nodes.gather_dof_weights();
       AssertDimension(weights.size(), x.size());
       AssertDimension(w.size(), x.size());
+      // rank 0 returns the blocks: the others only took part in the gather
+      if (!is_root)
+        return;
 
       // the columns: every fluid DoF a node's kernel touches
       std::map<types::global_dof_index, unsigned int> column;

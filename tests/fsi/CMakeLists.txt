@@ -264,15 +264,18 @@ ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
 # projection and motion; a free rigid disc in plane Couette flow turns at
 # half the shear rate (1 %); two rigid discs under a Morse attraction settle
 # at the zero of the pair force of two exact circles (1 %); restart; bad
-# input. 1 and 2 ranks for the flows.
+# input. The shear test on 1 and 2 ranks; the two discs on 2 ranks (2 x 75 s
+# of CPU on a loaded machine) with label benchmark.
 ifem_add_test(NAME fsi_rigid_projection SOURCE rigid.cc COMPONENTS fsi
   PROGRAM fsi_rigid ARGS projection)
 foreach(_np 1 2)
-  foreach(_mode shear morse)
-    ifem_add_test(NAME fsi_rigid_${_mode} SOURCE rigid.cc COMPONENTS fsi
-      PROGRAM fsi_rigid MPI ${_np} ARGS ${_mode})
-  endforeach()
+  ifem_add_test(NAME fsi_rigid_shear SOURCE rigid.cc COMPONENTS fsi
+    PROGRAM fsi_rigid MPI ${_np} ARGS shear)
 endforeach()
+ifem_add_test(NAME fsi_rigid_morse SOURCE rigid.cc COMPONENTS fsi
+  PROGRAM fsi_rigid MPI 1 ARGS morse)
+ifem_add_test(NAME fsi_rigid_morse SOURCE rigid.cc COMPONENTS fsi
+  PROGRAM fsi_rigid MPI 2 LABELS benchmark ARGS morse)
 ifem_add_test(NAME fsi_rigid_restart SOURCE rigid.cc COMPONENTS fsi
   PROGRAM fsi_rigid ARGS restart)
 ifem_add_test(NAME fsi_rigid_bad_input SOURCE rigid.cc COMPONENTS fsi

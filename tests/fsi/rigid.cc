@@ -154,7 +154,7 @@ end
 subsection Time stepping
   set Scheme = bdf1
   set Time step = 0.008
-  set End time = 0.2
+  set End time = 0.24
 end
 subsection Mesh
   set Grid generator = hyper_cube
@@ -201,8 +201,8 @@ subsection Interactions
   end
 end
 )" + solver_text
-           + disc_text("A", a.str(), "0.1", "3")
-           + disc_text("B", b.str(), "0.1", "3");
+           + disc_text("A", a.str(), "0.1", "4")
+           + disc_text("B", b.str(), "0.1", "4");
   }
 
   // The x-force on circle A (centre 0) from circle B (centre 2R + g) of
@@ -378,6 +378,7 @@ end
               << " (-gamma/2 = " << -gamma / 2 << ", relative difference "
               << std::setprecision(3) << omega / (-gamma / 2) - 1
               << "), rigid deviation " << c["disc_rigid_deviation"].back()
+              << ", centre drift " << drift << ", max |dV/V| " << dV
               << std::endl;
     ifem_tests::check_close("omega / (-gamma / 2)",
                             omega / (-gamma / 2),
@@ -418,7 +419,9 @@ end
               << " (exact circles); gap 0.16 -> " << xb[k8] - xa[k8] - 2 * R
               << " (t = " << c["time"][k8] << ") -> " << gap
               << " (t = " << c["time"].back() << "), relative difference "
-              << std::setprecision(3) << gap / g_star - 1 << std::endl;
+              << std::setprecision(3) << gap / g_star - 1
+              << "; mirror asymmetry " << asym << ", max |omega| " << turn
+              << ", max |dV/V| " << dV << std::endl;
     ifem_tests::check_close("final gap / g*", gap / g_star, 1., 0.01);
     ifem_tests::check_close("settled: gap change over the last 20 %",
                             (xb[k8] - xa[k8] - 2 * R) / gap,

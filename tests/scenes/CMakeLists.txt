@@ -32,6 +32,27 @@ ifem_add_test(NAME scenes_settling_disc SOURCE settling_disc.cc
     --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 1"
     --set "disc/Mesh/Global refinements=2"
     --set "Time stepping/Time step=0.005" --expect 0.2=7.018e-3:0.01)
+# ... and the same disc rigid (FSI/Rigid solids; doc/fsi.md, "Rigid
+# solids"): terminal from t = 0.04 on, U(0.2) = 7.127e-3 (its own value, 1 %)
+# and within 3 % of the elastic disc's 7.018e-3 above, which still creeps
+# (8 and 16 cells per diameter differ by ~10 %); constant to 1e-3 over the
+# last 20 %; the area exact to 1e-12 ...
+ifem_add_test(NAME scenes_settling_disc_rigid SOURCE settling_disc.cc
+  COMPONENTS fsi PROGRAM scenes_settling_disc
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.25
+    --set "Mesh/Local refinement boxes=0, 0.45 : 0.4, 0.75 : 1"
+    --set "disc/Mesh/Global refinements=2"
+    --set "Time stepping/Time step=0.005" --set "FSI/Rigid solids=disc"
+    --expect 0.2=7.018e-3:0.03 --expect 0.2=7.127e-3:0.01
+    --terminal 1e-3 --area 1e-12)
+# ... and rigid at the scene's mesh (16 cells per diameter, dt 0.002; label
+# benchmark, 25 steps): terminal U(0.05) = 8.017e-3, -0.4 % from the elastic
+# disc's U(0.2) = 8.051e-3 of the table below ...
+ifem_add_test(NAME scenes_settling_disc_rigid_fine SOURCE settling_disc.cc
+  COMPONENTS fsi PROGRAM scenes_settling_disc LABELS benchmark TIMEOUT 3600
+  ARGS ifem ${CMAKE_SOURCE_DIR}/prm/settling_disc.prm 0.11
+    --set "FSI/Rigid solids=disc" --set "Time stepping/End time=0.05"
+    --expect 0.05=8.017e-3:0.01 --terminal 1e-3 --area 1e-12)
 # ... and the table of doc/fsi_scenes.md (label benchmark, dt 0.002): 8
 # cells per diameter, U(0.1) = 7.685e-3, U(0.2) = 7.313e-3 (-18.2 % from
 # Faxen) ...

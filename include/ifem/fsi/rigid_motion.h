@@ -137,8 +137,10 @@ namespace ifem
         /** d F / d u on dofs (symmetric). */
         FullMatrix<double> jacobian;
       };
+      /** The solids' blocks (on rank 0 only). */
       std::vector<Entry> entries;
-      bool               is_root = true;
+      unsigned int       n_solids = 0;
+      bool               is_root  = true;
     };
   } // namespace fsi
 } // namespace ifem
