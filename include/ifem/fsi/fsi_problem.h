@@ -82,8 +82,9 @@ namespace ifem
      * - `Coupling scheme` (explicit | subiterated | semi-implicit |
      *   implicit), `Gravity` (acts on rho_s - rho_f, i.e. buoyancy; the
      *   fluid pressure is the one without the hydrostatic part), `Maximum
-     *   velocity` (blow-up guard), and the sub-iteration controls
-     *   (FSIParameters).
+     *   velocity` (blow-up guard), `Rigid solids` and `Rigid penalty`
+     *   (solids moving as rigid bodies, doc/fsi.md "Rigid solids"), and
+     *   the sub-iteration controls (FSIParameters).
      *
      * `Interactions`: the force terms between the solids
      * (physics::InteractionParameters, doc/physics.md), evaluated once per
