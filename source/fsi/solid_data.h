@@ -76,6 +76,15 @@ namespace ifem
       /** `<name>/Re-entry` and its rule (null without a boundary). */
       ReEntryParameters             re_entry_parameters;
       std::unique_ptr<ReEntry<dim>> re_entry;
+      /**
+       * `FSI/Rigid solids`: whether the solid is rigid, its nodal masses
+       * w_a = int N_a dOmega_0 (the projection's weights), and the
+       * W-norm of the non-rigid part of the last interpolated velocity
+       * over that of the velocity.
+       */
+      bool                rigid = false;
+      std::vector<double> rigid_weights;
+      double              rigid_deviation = 0;
       /** Power of the last step: sum f.v_s and F.v. */
       double power_solid = 0, power_fluid = 0;
     };
