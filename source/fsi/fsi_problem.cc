@@ -9,6 +9,7 @@
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/monitors.h>
 #include <ifem/fluid/navier_stokes.h>
+#include <ifem/fsi/copies.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/fsi/implicit_elasticity.h>
 #include <ifem/physics/force_term.h>
@@ -76,6 +77,7 @@ namespace ifem
                                "choose another name for the solid");
           prm.enter_subsection(name);
           solid::Solid<dim>::declare_parameters(prm);
+          CopiesParameters<dim>::declare_parameters(prm);
           prm.leave_subsection();
         }
     }
@@ -103,49 +105,17 @@ namespace ifem
       coupling_params.parse_parameters(prm);
 
       for (const auto &name : params.solids)
-        {
-          auto s  = std::make_unique<SolidData>();
-          s->name = name;
-          try
-            {
-              prm.enter_subsection(name);
-            }
-          catch (...)
-            {
-              throw InputError("FSI/Solids: no subsection '" + name
-                               + "' was declared (a --set of FSI/Solids "
-                                 "cannot add solids; name them in the file)");
-            }
-          try
-            {
-              solid::SolidParameters<dim> solid_params;
-              solid_params.parse_parameters(prm);
-              prm.leave_subsection();
-              for (const auto &entry : solid_params.set_entries_unused_in_fsi())
-                throw InputError(entry
-                                 + ": not used by Problem type = fsi (the "
-                                   "solid moves with the fluid, FSI/Gravity "
-                                   "acts on it, and the FSI Output decides "
-                                   "its output); remove the entry");
-              // The solid's field files go into a folder of the FSI output.
-              solid_params.output.directory    = output.file(name);
-              solid_params.output.write_fields = output.write_fields;
-              s->solid
-                = std::make_unique<solid::Solid<dim>>(solid_params, comm);
-            }
-          catch (const InputError &e)
-            {
-              throw InputError(name + "/" + e.what());
-            }
-          s->nodes = std::make_unique<coupling::Transfer<dim>>(coupling_params);
-          s->qpoints
-            = std::make_unique<coupling::Transfer<dim>>(coupling_params);
-          solids.push_back(std::move(s));
-        }
+        create_solids(name);
       for (const auto &name : params.force_solids)
-        force_solids.push_back(
-          std::find(params.solids.begin(), params.solids.end(), name)
-          - params.solids.begin());
+        for (const unsigned int i : physics::solids_named(name, solid_names))
+          {
+            if (solids[i]->group >= 0
+                && !copy_groups[solids[i]->group].per_cell_statistics)
+              throw InputError("FSI/Force solids: '" + name
+                               + "' needs " + name
+                               + "/Copies/Statistics per cell = true");
+            force_solids.push_back(i);
+          }
       if (!force_solids.empty())
         {
           if (monitors->get_force_boundary_ids().empty())
@@ -156,7 +126,7 @@ namespace ifem
         }
       interaction_params.parse_parameters(prm);
       interaction_terms
-        = interaction_params.create_terms<dim>(prm, params.solids);
+        = interaction_params.create_terms<dim>(prm, solid_names);
       interaction_energies.assign(interaction_terms.size(), 0.);
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
     }
@@ -231,6 +201,13 @@ namespace ifem
     {
       AssertIndexRange(i, solids.size());
       solids[i]->terms.push_back(std::move(term));
+    }
+
+    template <int dim>
+    const std::vector<std::pair<unsigned int, unsigned int>> &
+    FSIProblem<dim>::near_contact_warnings() const
+    {
+      return warned_pairs;
     }
 
     template <int dim>

@@ -165,7 +165,11 @@ namespace ifem
       std::vector<Tensor<1, dim>> fluid_force(solids.size());
 
       for (unsigned int i = 0; i < solids.size(); ++i)
-        fluid_force[i] = record_solid_statistics(*solids[i]);
+        if (solids[i]->group < 0
+            || copy_groups[solids[i]->group].per_cell_statistics)
+          fluid_force[i] = record_solid_statistics(*solids[i]);
+      for (const auto &group : copy_groups)
+        record_group_statistics(group);
       if (!force_solids.empty())
         {
           // drag and lift of the body made of the force boundaries and the
@@ -191,9 +195,10 @@ namespace ifem
         }
       for (unsigned int t = 0; t < interaction_terms.size(); ++t)
         if (interaction_terms[t]->has_energy())
-          st.add_value(interaction_terms[t]->name() + "_energy",
+          st.add_value(interaction_params.labels[t] + "_energy",
                        interaction_energies[t]);
       st.end_row();
+      check_near_contacts();
 
       if (Utilities::MPI::this_mpi_process(comm) == 0)
         {
@@ -206,12 +211,22 @@ namespace ifem
             std::cout << "  coupling " << std::setw(2)
                       << result.coupling_iterations;
           for (const auto &s : solids)
-            std::cout << "  " << s->name << " (" << std::setprecision(5)
-                      << st.last_value(s->name + "_x") << ", "
-                      << st.last_value(s->name + "_y") << ") dV/V "
-                      << std::setprecision(2) << std::scientific
-                      << st.last_value(s->name + "_volume_change")
-                      << std::defaultfloat;
+            if (s->group < 0)
+              std::cout << "  " << s->name << " (" << std::setprecision(5)
+                        << st.last_value(s->name + "_x") << ", "
+                        << st.last_value(s->name + "_y") << ") dV/V "
+                        << std::setprecision(2) << std::scientific
+                        << st.last_value(s->name + "_volume_change")
+                        << std::defaultfloat;
+          for (const auto &g : copy_groups)
+            std::cout << "  " << g.name << " x" << g.size << " ("
+                      << std::setprecision(5) << st.last_value(g.name + "_x")
+                      << ", " << st.last_value(g.name + "_y")
+                      << ") max dV/V " << std::setprecision(2)
+                      << std::scientific
+                      << st.last_value(g.name + "_max_volume_change")
+                      << std::defaultfloat << " clusters "
+                      << st.last_value(g.name + "_clusters");
           std::cout << "  wall " << std::setprecision(3) << wall << " s"
                     << std::endl;
         }

@@ -6,6 +6,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <cctype>
+#include <utility>
 
 namespace ifem
 {
@@ -23,6 +25,27 @@ namespace ifem
         return names;
       }
 
+      /** The items `LABEL:NAME` or `NAME` of the list, as (label, name). */
+      std::vector<std::pair<std::string, std::string>>
+      split_terms(const std::string &list)
+      {
+        std::vector<std::pair<std::string, std::string>> items;
+        for (const auto &item : split_names(list))
+          {
+            const auto parts = Utilities::split_string_list(item, ':');
+            if (parts.size() == 1)
+              items.emplace_back(parts[0], parts[0]);
+            else if (parts.size() == 2 && !parts[0].empty()
+                     && !parts[1].empty())
+              items.emplace_back(parts[0], parts[1]);
+            else
+              throw InputError("Interactions/Terms: '" + item
+                               + "' is neither a term's name nor "
+                                 "LABEL:NAME");
+          }
+        return items;
+      }
+
       void
       declare_terms_entry(ParameterHandler &prm)
       {
@@ -33,8 +56,11 @@ namespace ifem
                           "Comma-separated names of force terms between "
                           "the solids ("
                             + ForceTermRegistry::names()
-                            + "); each has a subsection of that name here "
-                              "with its entries (doc/physics.md).");
+                            + "), each optionally labelled as LABEL:NAME "
+                              "(two terms of one type need labels); each "
+                              "has a subsection here named by its label "
+                              "(or its name) with its entries "
+                              "(doc/physics.md).");
         prm.leave_subsection();
       }
 
@@ -100,15 +126,21 @@ namespace ifem
           // a syntax error is reported by the strict second pass
         }
       peek.enter_subsection("Interactions");
-      const auto names = split_names(peek.get("Terms"));
+      const auto items = split_terms(peek.get("Terms"));
       peek.leave_subsection();
       prm.enter_subsection("Interactions");
-      for (const auto &name : names)
+      std::vector<std::string> declared;
+      for (const auto &[label, name] : items)
         {
           const ForceTermRegistry::Entry *e = ForceTermRegistry::find(name);
           if (e == nullptr)
             throw unknown_term(name);
-          prm.enter_subsection(name);
+          // a repeated label is reported by parse_parameters()
+          if (std::find(declared.begin(), declared.end(), label)
+              != declared.end())
+            continue;
+          declared.push_back(label);
+          prm.enter_subsection(label);
           e->declare_parameters(prm);
           prm.leave_subsection();
         }
@@ -119,16 +151,20 @@ namespace ifem
     InteractionParameters::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("Interactions");
-      terms = split_names(prm.get("Terms"));
+      const auto items = split_terms(prm.get("Terms"));
       prm.leave_subsection();
-      for (unsigned int i = 0; i < terms.size(); ++i)
+      terms.clear();
+      labels.clear();
+      for (const auto &[label, name] : items)
         {
-          if (ForceTermRegistry::find(terms[i]) == nullptr)
-            throw unknown_term(terms[i]);
-          for (unsigned int j = 0; j < i; ++j)
-            if (terms[i] == terms[j])
-              throw InputError("Interactions/Terms: '" + terms[i]
-                               + "' is named twice");
+          if (ForceTermRegistry::find(name) == nullptr)
+            throw unknown_term(name);
+          if (std::find(labels.begin(), labels.end(), label) != labels.end())
+            throw InputError("Interactions/Terms: '" + label
+                             + "' is named twice (two terms of one type "
+                               "need labels, LABEL:NAME)");
+          labels.push_back(label);
+          terms.push_back(name);
         }
     }
 
@@ -139,19 +175,21 @@ namespace ifem
       const std::vector<std::string> &solid_names) const
     {
       std::vector<std::unique_ptr<InteractionTerm<dim>>> created;
-      for (const auto &name : terms)
+      for (unsigned int t = 0; t < terms.size(); ++t)
         {
+          const std::string             &name  = terms[t];
+          const std::string             &label = labels[t];
           const ForceTermRegistry::Entry *e = ForceTermRegistry::find(name);
           if (e == nullptr)
             throw unknown_term(name);
           const InputError undeclared(
-            "Interactions/Terms: the subsection '" + name
+            "Interactions/Terms: the subsection '" + label
             + "' was not declared (a --set of Interactions/Terms cannot add "
               "terms; name them in the file)");
           prm.enter_subsection("Interactions");
           try
             {
-              prm.enter_subsection(name);
+              prm.enter_subsection(label);
             }
           catch (...)
             {
@@ -165,11 +203,18 @@ namespace ifem
               else
                 created.push_back(e->create_3d(prm, solid_names));
             }
-          catch (const InputError &)
+          catch (const InputError &error)
             {
               prm.leave_subsection();
               prm.leave_subsection();
-              throw;
+              // a term names its entries by its registered name; the
+              // subsection is the label's
+              std::string  what   = error.what();
+              const auto   prefix = "Interactions/" + name + "/";
+              const size_t at     = what.find(prefix);
+              if (label != name && at != std::string::npos)
+                what.replace(at, prefix.size(), "Interactions/" + label + "/");
+              throw InputError(what);
             }
           catch (const std::exception &)
             {
@@ -182,6 +227,27 @@ namespace ifem
           prm.leave_subsection();
         }
       return created;
+    }
+
+    std::vector<unsigned int>
+    solids_named(const std::string              &name,
+                 const std::vector<std::string> &solid_names)
+    {
+      std::vector<unsigned int> found;
+      for (unsigned int i = 0; i < solid_names.size(); ++i)
+        if (solid_names[i] == name)
+          return {i};
+      const std::string prefix = name + "_";
+      for (unsigned int i = 0; i < solid_names.size(); ++i)
+        {
+          const std::string &n = solid_names[i];
+          if (n.size() > prefix.size() && n.compare(0, prefix.size(), prefix) == 0
+              && std::all_of(n.begin() + prefix.size(), n.end(), [](char c) {
+                   return std::isdigit(static_cast<unsigned char>(c));
+                 }))
+            found.push_back(i);
+        }
+      return found;
     }
 
     template std::vector<std::unique_ptr<InteractionTerm<2>>>

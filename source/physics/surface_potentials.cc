@@ -113,11 +113,13 @@ namespace ifem
               solid_pairs.emplace_back(a, b);
           return;
         }
-      const auto index_of = [&](const std::string &name) {
-        const auto it = std::find(solid_names.begin(), solid_names.end(), name);
-        if (it == solid_names.end())
-          throw InputError(entry + ": '" + name + "' is not one of FSI/Solids");
-        return static_cast<unsigned int>(it - solid_names.begin());
+      const auto indices_of = [&](const std::string &name) {
+        const auto found = solids_named(name, solid_names);
+        if (found.empty())
+          throw InputError(entry + ": '" + name
+                           + "' is not one of FSI/Solids (nor the name of "
+                             "a solid's copies)");
+        return found;
       };
       for (const auto &item : Utilities::split_string_list(list, ','))
         {
@@ -128,14 +130,33 @@ namespace ifem
             throw InputError(entry + ": '" + item
                              + "' is not a pair A:B of solid names (or "
                                "write all)");
-          auto pair = std::make_pair(index_of(ab[0]), index_of(ab[1]));
-          if (pair.first > pair.second)
-            std::swap(pair.first, pair.second);
-          if (std::find(solid_pairs.begin(), solid_pairs.end(), pair)
-              != solid_pairs.end())
-            throw InputError(entry + ": the pair '" + item
-                             + "' is named twice");
-          solid_pairs.push_back(pair);
+          const auto A = indices_of(ab[0]);
+          const auto B = indices_of(ab[1]);
+          // a group of copies pairs distinct copies only; A:A of one
+          // solid is its self-contact
+          const bool single = A.size() == 1 && B.size() == 1;
+          std::vector<std::pair<unsigned int, unsigned int>> expanded;
+          for (const unsigned int a : A)
+            for (const unsigned int b : B)
+              if (single || a != b)
+                expanded.emplace_back(std::min(a, b), std::max(a, b));
+          std::sort(expanded.begin(), expanded.end());
+          expanded.erase(std::unique(expanded.begin(), expanded.end()),
+                         expanded.end());
+          for (const auto &pair : expanded)
+            {
+              if (std::binary_search(solid_pairs.begin(),
+                                     solid_pairs.end(),
+                                     pair))
+                throw InputError(entry + ": the pair '"
+                                 + solid_names[pair.first] + ":"
+                                 + solid_names[pair.second] + "' (in '" + item
+                                 + "') is named twice");
+              solid_pairs.insert(std::lower_bound(solid_pairs.begin(),
+                                                  solid_pairs.end(),
+                                                  pair),
+                                 pair);
+            }
         }
       if (solid_pairs.empty())
         throw InputError(entry + ": names no pair of solids");
@@ -166,6 +187,16 @@ namespace ifem
     }
 
     template <int dim>
+    bool
+    SurfacePairPotential<dim>::acts_between(const unsigned int a,
+                                            const unsigned int b) const
+    {
+      return std::binary_search(solid_pairs.begin(),
+                                solid_pairs.end(),
+                                std::make_pair(std::min(a, b), std::max(a, b)));
+    }
+
+    template <int dim>
     double
     SurfacePairPotential<dim>::add_nodal_forces(
       const std::vector<SolidView<dim>>        &solids,
@@ -173,6 +204,108 @@ namespace ifem
       std::vector<std::vector<Tensor<1, dim>>> &forces) const
     {
       (void)time;
+      namespace bgi        = boost::geometry::index;
+      const double phi_c   = phi(cutoff);
+      const double cutoff2 = cutoff * cutoff;
+      // the solids of the pairs, and which of them touch themselves
+      std::vector<bool> involved(solids.size(), false),
+        self(solids.size(), false);
+      for (const auto &[a, b] : solid_pairs)
+        {
+          involved[a] = involved[b] = true;
+          if (a == b)
+            self[a] = true;
+        }
+      // one tree over the surface points of all of them
+      std::vector<Point<dim>>   points;
+      std::vector<unsigned int> owner, local;
+      for (unsigned int s = 0; s < solids.size(); ++s)
+        if (involved[s])
+          for (unsigned int p = 0; p < solids[s].surface.size(); ++p)
+            {
+              points.push_back(solids[s].surface.points[p]);
+              owner.push_back(s);
+              local.push_back(p);
+            }
+      if (points.empty())
+        return 0.;
+      const auto tree = pack_rtree_of_indices(points);
+
+      double                                   energy = 0;
+      std::vector<std::vector<Tensor<1, dim>>> g(solids.size());
+      for (unsigned int s = 0; s < solids.size(); ++s)
+        if (involved[s])
+          g[s].resize(solids[s].surface.size());
+      std::vector<unsigned int> near;
+      for (unsigned int a = 0; a < solids.size(); ++a)
+        {
+          if (!involved[a])
+            continue;
+          const auto &A = solids[a].surface;
+          // faces' node lists sorted, for the self pair's neighbour rule
+          std::vector<std::vector<unsigned int>> sorted_nodes;
+          if (self[a])
+            {
+              sorted_nodes = A.face_nodes;
+              for (auto &n : sorted_nodes)
+                std::sort(n.begin(), n.end());
+            }
+          for (unsigned int p = 0; p < A.size(); ++p)
+            {
+              const Point<dim> &x  = A.points[p];
+              Point<dim>        lo = x, hi = x;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  lo[d] -= cutoff;
+                  hi[d] += cutoff;
+                }
+              near.clear();
+              tree.query(bgi::intersects(BoundingBox<dim>({lo, hi})),
+                         std::back_inserter(near));
+              // a fixed summation order (by solid, then point), whatever
+              // the tree's
+              std::sort(near.begin(), near.end());
+              for (const unsigned int i : near)
+                {
+                  const unsigned int b = owner[i], q = local[i];
+                  // each unordered pair once: from its first solid
+                  if (b < a)
+                    continue;
+                  if (b == a)
+                    {
+                      if (!self[a] || q <= p
+                          || share_a_node(sorted_nodes[A.point_face[p]],
+                                          sorted_nodes[A.point_face[q]]))
+                        continue;
+                    }
+                  else if (!acts_between(a, b))
+                    continue;
+                  const auto          &B  = solids[b].surface;
+                  const Tensor<1, dim> dx = x - B.points[q];
+                  const double         r2 = dx.norm_square();
+                  if (!(r2 < cutoff2) || r2 == 0.)
+                    continue;
+                  const double r = std::sqrt(r2);
+                  const double w = A.weights[p] * B.weights[q];
+                  energy += (phi(r) - phi_c) * w;
+                  const Tensor<1, dim> gp = (dphi(r) * w / r) * dx;
+                  g[a][p] += gp;
+                  g[b][q] -= gp;
+                }
+            }
+        }
+      for (unsigned int s = 0; s < solids.size(); ++s)
+        if (involved[s])
+          distribute(solids[s].surface, g[s], forces[s]);
+      return energy;
+    }
+
+    template <int dim>
+    double
+    SurfacePairPotential<dim>::add_nodal_forces_per_pair(
+      const std::vector<SolidView<dim>>        &solids,
+      std::vector<std::vector<Tensor<1, dim>>> &forces) const
+    {
       namespace bgi        = boost::geometry::index;
       const double phi_c   = phi(cutoff);
       const double cutoff2 = cutoff * cutoff;

@@ -122,6 +122,8 @@ namespace ifem
             },
             triangulation);
         }
+      for (const auto &placement : parameters.placement)
+        placement.apply(triangulation);
       setup_system();
       find_clamped_components();
       check_monitor_points();

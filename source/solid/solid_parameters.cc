@@ -2,9 +2,17 @@
 #include <ifem/base/functions.h>
 #include <ifem/solid/solid_parameters.h>
 
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <deal.II/grid/grid_tools.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <sstream>
 
@@ -442,5 +450,83 @@ namespace ifem
 
     template struct SolidParameters<2>;
     template struct SolidParameters<3>;
+
+    template <int dim>
+    Tensor<2, dim>
+    Placement<dim>::rotation() const
+    {
+      Tensor<2, dim> R;
+      if constexpr (dim == 2)
+        {
+          const double c = std::cos(angles[0]), s = std::sin(angles[0]);
+          R[0][0] = c;
+          R[0][1] = -s;
+          R[1][0] = s;
+          R[1][1] = c;
+        }
+      else
+        {
+          // R = R_z R_y R_x
+          const auto about = [](const unsigned int axis, const double a) {
+            Tensor<2, dim>     r;
+            const unsigned int i = (axis + 1) % 3, j = (axis + 2) % 3;
+            r[axis][axis] = 1.;
+            r[i][i] = r[j][j] = std::cos(a);
+            r[i][j]           = -std::sin(a);
+            r[j][i]           = std::sin(a);
+            return r;
+          };
+          R = about(2, angles[2]) * about(1, angles[1]) * about(0, angles[0]);
+        }
+      return R;
+    }
+
+    template <int dim>
+    Point<dim>
+    Placement<dim>::map(const Point<dim> &centroid, const Point<dim> &x) const
+    {
+      return position + rotation() * (x - centroid);
+    }
+
+    template <int dim>
+    void
+    Placement<dim>::apply(Triangulation<dim> &tria) const
+    {
+      const Point<dim> c = mesh_centroid(tria);
+      GridTools::transform([&](const Point<dim> &x) { return map(c, x); },
+                           tria);
+    }
+
+    template <int dim>
+    Point<dim>
+    mesh_centroid(const Triangulation<dim> &tria)
+    {
+      const MappingQ1<dim> mapping;
+      const FE_Q<dim>      fe(1);
+      const QGauss<dim>    quad(2);
+      FEValues<dim>        fv(mapping,
+                       fe,
+                       quad,
+                       update_quadrature_points | update_JxW_values);
+      Tensor<1, dim>    moment;
+      double            volume = 0;
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          fv.reinit(cell);
+          for (unsigned int q = 0; q < quad.size(); ++q)
+            {
+              moment += fv.JxW(q) * fv.quadrature_point(q);
+              volume += fv.JxW(q);
+            }
+        }
+      return Point<dim>(moment / volume);
+    }
+
+    template struct Placement<2>;
+    template struct Placement<3>;
+    template Point<2>
+    mesh_centroid(const Triangulation<2> &);
+    template Point<3>
+    mesh_centroid(const Triangulation<3> &);
   } // namespace solid
 } // namespace ifem

@@ -260,3 +260,33 @@ ifem_add_test(NAME stability_flag_implicit SOURCE stability_bounded.cc
     --set "flag/Solid/Density=10" --set "flag/Solid/Shear modulus=500"
     --set "Time stepping/Time step=1e-2" --set "Time stepping/End time=0.2"
     --set "Output/Output directory=stability_flag_implicit")
+# Copies of one solid (NAME/Copies, doc/fsi.md): positions, angles and
+# areas of a list; the aggregates and clusters; the near-contact warning
+# once per pair; a seeded packing (the stored output: the same copies on 1
+# and 2 ranks).
+foreach(_np 1 2)
+  ifem_add_test(NAME fsi_copies SOURCE copies.cc COMPONENTS fsi MPI ${_np}
+    ARGS ${CMAKE_CURRENT_SOURCE_DIR}/copies.prm NUMDIFF_REL 1e-8
+    NUMDIFF_ABS 1e-12)
+endforeach()
+# Bad copies stop before any work, naming the entry and the copies.
+set(_copies ${CMAKE_CURRENT_SOURCE_DIR}/copies.prm)
+# (overlap: discs of radius 0.22 at the file's positions 0.4 apart)
+ifem_add_prm_test(NAME fsi_copies_overlap PRM ${_copies}
+  ARGS --set "disc/Mesh/Grid arguments=0, 0 : 0.22 : false"
+  EXPECT_FAILURE "disc/Copies/Positions: the copies 'disc_1' and 'disc_2' overlap")
+ifem_add_prm_test(NAME fsi_copies_outside PRM ${_copies}
+  ARGS --set "disc/Copies/Positions=0.95, 0.5"
+  EXPECT_FAILURE "disc/Copies/Positions: the copy 'disc_1' at .0.95, 0.5. lies .partly. outside the fluid domain")
+ifem_add_prm_test(NAME fsi_copies_packing_too_dense PRM ${_copies}
+  ARGS --set "disc/Copies/Positions=" --set "disc/Copies/Packing fraction=0.9"
+  EXPECT_FAILURE "disc/Copies/Packing fraction = 0.9.*placed [0-9]+ of [0-9]+ copies")
+ifem_add_prm_test(NAME fsi_copies_angles PRM ${_copies}
+  ARGS --set "disc/Copies/Angles=0"
+  EXPECT_FAILURE "disc/Copies/Angles: 1 angles for 3 positions")
+ifem_add_prm_test(NAME fsi_copies_unused_seed PRM ${_copies}
+  ARGS --set "disc/Copies/Seed=3"
+  EXPECT_FAILURE "disc/Copies/Packing box, Packing margin, Random rotation and Seed need Packing fraction")
+ifem_add_prm_test(NAME fsi_copies_monitor_points PRM ${_copies}
+  ARGS --set "disc/Solid/Monitor points=P : 0, 0"
+  EXPECT_FAILURE "disc/Solid/Monitor points: a solid with copies has none")

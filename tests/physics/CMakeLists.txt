@@ -12,3 +12,10 @@ ifem_add_test(NAME physics_electric_field_bad_input SOURCE electric_field_bad_in
 # total force and torque, the flat-gap closed form, bad input
 # (doc/physics.md).
 ifem_add_test(NAME physics_surface_potentials SOURCE surface_potentials.cc COMPONENTS base solid physics)
+# Many solids: one tree over all surface points against the per-pair
+# search and the sum of one-pair terms; the copies' group name in Pairs;
+# two terms of one type by labels (doc/physics.md).
+ifem_add_test(NAME physics_surface_potentials_many SOURCE surface_potentials_many.cc COMPONENTS base solid physics)
+# The pair term's time per evaluation for 1, 10, 100, 1000 cells, one tree
+# against per pair (doc/benchmarks.md; times decide nothing).
+ifem_add_test(NAME physics_pair_search_benchmark SOURCE pair_search_benchmark.cc COMPONENTS base solid physics LABELS benchmark TIMEOUT 3600)

@@ -22,10 +22,13 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 
+#include <deal.II/grid/tria.h>
+
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -100,7 +103,19 @@ namespace ifem
      * v_I|), NAME_kinetic_energy, NAME_strain_energy, and the displacements
      * P_ux, P_uy, (P_uz) of the solid's monitor points P; per
      * interaction term with an energy, TERM_energy (Phi_h at the step's
-     * last force evaluation).
+     * last force evaluation; TERM is the term's label).
+     *
+     * Copies (`NAME/Copies`, doc/fsi.md): a solid subsection that places
+     * copies of its mesh yields the solids NAME_1, NAME_2, ..., each with
+     * its own Solid and transfers; their solid columns are written only
+     * with `Statistics per cell`, and the group's aggregates always:
+     * NAME_mean_volume_change and NAME_max_volume_change (of |dV/V| over
+     * the copies), NAME_clusters (copies joined by surfaces closer than
+     * `Cluster distance`) and NAME_x, NAME_y, (NAME_z) (the volume-weighted
+     * centroid of the suspension). Two solids whose surface nodes come
+     * closer than the smaller of their smallest cell diameters with no
+     * interaction term acting between them get a warning naming the pair,
+     * once per pair.
      *
      * Failures (a solid leaving the fluid domain, a NaN, a velocity above
      * `Maximum velocity`, an inverted solid element, a fluid Newton
@@ -184,10 +199,41 @@ namespace ifem
        */
       double
       interaction_energy(const unsigned int i) const;
+      /**
+       * The pairs of solids (indices, a < b) warned of so far as coming
+       * into contact without an interaction term, in the order warned.
+       */
+      const std::vector<std::pair<unsigned int, unsigned int>> &
+      near_contact_warnings() const;
       /** @} */
 
     private:
       struct SolidData;
+
+      /** The copies of one solid subsection (`NAME/Copies`, groups.cc). */
+      struct CopyGroup
+      {
+        std::string  name;
+        unsigned int first = 0, size = 0;
+        bool         per_cell_statistics = false;
+        double       cluster_distance    = 0;
+      };
+
+      /**
+       * Creates the solid(s) of the subsection @p name of FSI/Solids: one
+       * solid, or its copies (a CopyGroup); InputError naming the entry.
+       */
+      void
+      create_solids(const std::string &name);
+      /** The group's aggregate columns (statistics.cc calls it). */
+      void
+      record_group_statistics(const CopyGroup &group);
+      /**
+       * The near-contact warning: pairs of solids closer than one solid
+       * cell with no interaction term between them, once per pair.
+       */
+      void
+      check_near_contacts();
 
       /** What one coupling scheme's step gives. */
       struct StepResult
@@ -361,6 +407,12 @@ namespace ifem
       std::unique_ptr<fluid::NavierStokes<dim>> ns;
       std::unique_ptr<fluid::Monitors<dim>>     monitors;
       std::vector<std::unique_ptr<SolidData>>   solids;
+      /** The solids' names (copies expanded), in order. */
+      std::vector<std::string> solid_names;
+      std::vector<CopyGroup>   copy_groups;
+      /** The coarse fluid mesh (serial), for placing copies. */
+      std::unique_ptr<Triangulation<dim>> coarse_fluid_mesh;
+      std::vector<std::pair<unsigned int, unsigned int>> warned_pairs;
       std::unique_ptr<Statistics>               statistics;
       std::unique_ptr<PVDRecord>                fluid_record;
       /** Per velocity component, the locally owned fluid DoFs. */

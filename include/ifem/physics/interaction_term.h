@@ -72,6 +72,19 @@ namespace ifem
         const double                              time,
         std::vector<std::vector<Tensor<1, dim>>> &forces) const = 0;
 
+      /**
+       * Whether the term puts forces between the solids @p a and @p b
+       * (indices into the views; a == b: self-contact). The driver warns
+       * of solids that come into contact without such a term.
+       */
+      virtual bool
+      acts_between(const unsigned int a, const unsigned int b) const
+      {
+        (void)a;
+        (void)b;
+        return false;
+      }
+
       /** Whether add_nodal_forces() returns an energy. */
       virtual bool
       has_energy() const
@@ -106,6 +119,15 @@ namespace ifem
         (void)in;
       }
     };
+
+    /**
+     * The solids @p name stands for in a term's entries: the solid of that
+     * name, or, if there is none, the copies `name_1`, `name_2`, ... of a
+     * solid whose subsection places copies (doc/fsi.md); empty if neither.
+     */
+    std::vector<unsigned int>
+    solids_named(const std::string              &name,
+                 const std::vector<std::string> &solid_names);
 
     /**
      * The force terms `Interactions/Terms` can name. A term registers
@@ -150,14 +172,19 @@ namespace ifem
 
     /**
      * `subsection Interactions`: `Terms` (a comma-separated list of
-     * registered names) and one subsection per listed term (named as the
-     * term) with its entries. Only the listed terms' subsections are
-     * declared, so an entry of a term that is not listed is refused.
+     * registered names, each optionally with a label, `LABEL:NAME`) and
+     * one subsection per listed term, named by its label (the name where
+     * there is none) with its entries. Only the listed terms' subsections
+     * are declared, so an entry of a term that is not listed is refused.
+     * Labels let a scene have two terms of one type (`rbc:morse,
+     * wall:morse`).
      */
     struct InteractionParameters
     {
-      /** The names in `Interactions/Terms`, in order. */
+      /** The registered names of the terms in `Interactions/Terms`. */
       std::vector<std::string> terms;
+      /** Their labels (subsections, statistics columns), in order. */
+      std::vector<std::string> labels;
 
       /**
        * Declares `Interactions/Terms` and the subsections of the terms it

@@ -26,12 +26,15 @@ namespace ifem
      * dPhi_h/dx_p exactly. For a self pair A:A each unordered pair of
      * points counts once, and points on the same boundary face or on two
      * faces that share a node are left out (they are neighbours along the
-     * surface, not across a gap). The points within r_c are found with an
-     * rtree over each solid's surface points (one per solid and evaluation).
+     * surface, not across a gap). The points within r_c are found with one
+     * rtree over the surface points of all solids of the pairs (built once
+     * per evaluation), so the cost is N log N in the number of points.
      *
      * Entries (in the term's subsection): `Pairs` (`A:B, A:A` or `all`,
-     * every pair of two different solids) and `Cut-off radius`; the
-     * derived class adds its potential's.
+     * every pair of two different solids; a name G that is the name of a
+     * solid's copies stands for every copy G_k: `G:G` every pair of two
+     * copies, `G:B` every copy with B) and `Cut-off radius`; the derived
+     * class adds its potential's.
      */
     template <int dim>
     class SurfacePairPotential : public InteractionTerm<dim>
@@ -59,11 +62,24 @@ namespace ifem
         const double                              time,
         std::vector<std::vector<Tensor<1, dim>>> &forces) const override;
 
+      /**
+       * The same forces and energy as add_nodal_forces(), pair by pair with
+       * a tree per solid (each point of A queries B's tree): the reference
+       * the one-tree search is tested against.
+       */
+      double
+      add_nodal_forces_per_pair(
+        const std::vector<SolidView<dim>>        &solids,
+        std::vector<std::vector<Tensor<1, dim>>> &forces) const;
+
       bool
       has_energy() const override
       {
         return true;
       }
+
+      bool
+      acts_between(const unsigned int a, const unsigned int b) const override;
 
     protected:
       /** Declares `Pairs` and `Cut-off radius`. */
@@ -95,6 +111,7 @@ namespace ifem
                          const std::string &entry) const;
 
     private:
+      /** The pairs, a <= b, sorted. */
       std::vector<std::pair<unsigned int, unsigned int>> solid_pairs;
       double                                             cutoff = 0;
     };

@@ -16,6 +16,10 @@
 
 #include <deal.II/fe/component_mask.h>
 
+#include <deal.II/grid/tria.h>
+
+#include <array>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +39,40 @@ namespace ifem
      * may change the struct before it constructs the Solid (e.g. the FSI
      * driver puts the solid's output into a folder of its own).
      */
+    /**
+     * A rigid motion of a mesh: rotated about its centroid c by #angles
+     * (2d: angles[0] counter-clockwise; 3d: about x by angles[0], then
+     * about y by angles[1], then about z by angles[2]; radians) and moved
+     * so that c lands at #position. The FSI driver's copies of a solid
+     * (doc/fsi.md) are placed with it.
+     */
+    template <int dim>
+    struct Placement
+    {
+      Point<dim>            position;
+      std::array<double, 3> angles = {{0., 0., 0.}};
+
+      /** The rotation matrix of #angles. */
+      Tensor<2, dim>
+      rotation() const;
+
+      /** The image of @p x for a mesh of centroid @p centroid. */
+      Point<dim>
+      map(const Point<dim> &centroid, const Point<dim> &x) const;
+
+      /** Moves the vertices of @p tria (GridTools::transform). */
+      void
+      apply(Triangulation<dim> &tria) const;
+    };
+
+    /**
+     * The volume centroid of @p tria with straight (Q1) cells, by Gauss
+     * quadrature.
+     */
+    template <int dim>
+    Point<dim>
+    mesh_centroid(const Triangulation<dim> &tria);
+
     template <int dim>
     struct SolidParameters
     {
@@ -71,6 +109,11 @@ namespace ifem
       std::string gravity, initial_displacement, initial_velocity;
       /** `Solid/Mesh transformation`; empty: none. */
       std::string mesh_transformation;
+      /**
+       * A rigid placement applied after the mesh transformation; set by a
+       * caller (the FSI driver's copies), not an entry. Empty: none.
+       */
+      std::vector<Placement<dim>> placement;
       /** `Solid/Dirichlet boundaries` (dim expressions and a mask). */
       std::vector<BoundaryItem> dirichlet;
       /** `Solid/Traction boundaries` (dim expressions: a dead load per
