@@ -9,9 +9,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_tools.h>
-
 #include <deal.II/numerics/rtree.h>
 
 #include <algorithm>
@@ -69,15 +67,16 @@ namespace ifem
       {
       public:
         explicit Region(const Triangulation<dim> &tria)
-          : cells(active_cells(tria))
-          , boxes(bounding_boxes(cells))
-          , tree(pack_rtree_of_indices(boxes))
+            : cells(active_cells(tria))
+            , boxes(bounding_boxes(cells))
+            , tree(pack_rtree_of_indices(boxes))
         {}
 
         // the tree refers to #boxes
         Region(const Region &) = delete;
         Region &
-        operator=(const Region &) = delete;
+        operator=(const Region &)
+          = delete;
 
         bool
         inside(const Point<dim> &p) const
@@ -124,9 +123,9 @@ namespace ifem
           return b;
         }
 
-        MappingQ1<dim>                                                 mapping;
-        std::vector<Cell>                                              cells;
-        std::vector<BoundingBox<dim>>                                  boxes;
+        MappingQ1<dim>                                            mapping;
+        std::vector<Cell>                                         cells;
+        std::vector<BoundingBox<dim>>                             boxes;
         decltype(pack_rtree_of_indices(
           std::declval<const std::vector<BoundingBox<dim>> &>())) tree;
       };
@@ -136,7 +135,7 @@ namespace ifem
       struct Shape
       {
         explicit Shape(const Triangulation<dim> &tria)
-          : region(tria)
+            : region(tria)
         {
           centroid = solid::mesh_centroid(tria);
           volume   = GridTools::volume(tria);
@@ -289,8 +288,9 @@ namespace ifem
             box.push_back(parse_point<dim>(c, section + "Packing box"));
           for (unsigned int d = 0; d < dim; ++d)
             if (!(box[0][d] < box[1][d]))
-              throw InputError(section + "Packing box: the lower corner "
-                               "must lie below the upper one");
+              throw InputError(section
+                               + "Packing box: the lower corner "
+                                 "must lie below the upper one");
         }
       margin              = prm.get_double("Packing margin");
       random_rotation     = prm.get_bool("Random rotation");
@@ -304,20 +304,22 @@ namespace ifem
                          + " angles for " + std::to_string(positions.size())
                          + " positions");
       if (!positions.empty() && fraction > 0)
-        throw InputError(section + "Packing fraction: either Positions or a "
-                                   "packing, not both");
+        throw InputError(section
+                         + "Packing fraction: either Positions or a "
+                           "packing, not both");
       // entries a scene does not use are refused
       const CopiesParameters<dim> defaults;
       if (fraction == 0
           && (!box.empty() || margin != defaults.margin
               || random_rotation != defaults.random_rotation
               || seed != defaults.seed))
-        throw InputError(section + "Packing box, Packing margin, Random "
-                                   "rotation and Seed need Packing fraction");
-      if (!active()
-          && (per_cell_statistics || cluster_distance != 0))
-        throw InputError(section + "Statistics per cell and Cluster distance "
-                                   "need Positions or Packing fraction");
+        throw InputError(section
+                         + "Packing box, Packing margin, Random "
+                           "rotation and Seed need Packing fraction");
+      if (!active() && (per_cell_statistics || cluster_distance != 0))
+        throw InputError(section
+                         + "Statistics per cell and Cluster distance "
+                           "need Positions or Packing fraction");
     }
 
     template <int dim>
@@ -336,7 +338,7 @@ namespace ifem
         return true;
       };
       std::vector<solid::Placement<dim>> placed;
-      const auto copy_name = [&](const unsigned int k) {
+      const auto                         copy_name = [&](const unsigned int k) {
         return "'" + solid + "_" + std::to_string(k + 1) + "'";
       };
 
@@ -391,10 +393,10 @@ namespace ifem
           }
         return true;
       };
-      const double       min_distance   = 2. * shape.radius + params.margin;
-      const unsigned int n_angles       = dim == 2 ? 1 : 3;
-      const unsigned int max_attempts   = 1000 * std::max(n, 1u);
-      unsigned int       attempts       = 0;
+      const double       min_distance = 2. * shape.radius + params.margin;
+      const unsigned int n_angles     = dim == 2 ? 1 : 3;
+      const unsigned int max_attempts = 1000 * std::max(n, 1u);
+      unsigned int       attempts     = 0;
       std::mt19937_64    rng(params.seed);
       while (placed.size() < n && attempts < max_attempts)
         {
@@ -419,14 +421,13 @@ namespace ifem
             placed.push_back(p);
         }
       if (placed.size() < n)
-        throw InputError(entry + " = " + std::to_string(params.fraction)
-                         + ": placed " + std::to_string(placed.size())
-                         + " of " + std::to_string(n) + " copies in "
-                         + std::to_string(attempts)
-                         + " attempts (bounding radius "
-                         + std::to_string(shape.radius)
-                         + " plus Packing margin); lower the fraction or the "
-                           "margin");
+        throw InputError(
+          entry + " = " + std::to_string(params.fraction) + ": placed "
+          + std::to_string(placed.size()) + " of " + std::to_string(n)
+          + " copies in " + std::to_string(attempts)
+          + " attempts (bounding radius " + std::to_string(shape.radius)
+          + " plus Packing margin); lower the fraction or the "
+            "margin");
       return placed;
     }
 

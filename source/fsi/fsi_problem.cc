@@ -111,8 +111,7 @@ namespace ifem
           {
             if (solids[i]->group >= 0
                 && !copy_groups[solids[i]->group].per_cell_statistics)
-              throw InputError("FSI/Force solids: '" + name
-                               + "' needs " + name
+              throw InputError("FSI/Force solids: '" + name + "' needs " + name
                                + "/Copies/Statistics per cell = true");
             force_solids.push_back(i);
           }

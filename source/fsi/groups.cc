@@ -137,8 +137,9 @@ namespace ifem
           return;
         }
       if (!solid_params.monitor_points.empty())
-        throw InputError(name + "/Solid/Monitor points: a solid with copies "
-                                "has none (their names would repeat)");
+        throw InputError(name
+                         + "/Solid/Monitor points: a solid with copies "
+                           "has none (their names would repeat)");
       if (!coarse_fluid_mesh)
         {
           // the coarse cells of the fluid mesh are the domain the copies
@@ -187,8 +188,8 @@ namespace ifem
     void
     FSIProblem<dim>::record_group_statistics(const CopyGroup &group)
     {
-      Statistics                          &st  = *statistics;
-      const char                          *xyz = "xyz";
+      Statistics                          &st   = *statistics;
+      const char                          *xyz  = "xyz";
       double                               mean = 0, max = 0, volume = 0;
       Tensor<1, dim>                       moment;
       std::vector<std::vector<Point<dim>>> surfaces;
@@ -226,7 +227,7 @@ namespace ifem
           h = std::max(h, s->element_size);
         }
       std::vector<double> distances;
-      const auto pairs = physics::close_pairs(surfaces, h, &distances);
+      const auto          pairs = physics::close_pairs(surfaces, h, &distances);
       for (unsigned int i = 0; i < pairs.size(); ++i)
         {
           const auto [a, b] = pairs[i];

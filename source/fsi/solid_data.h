@@ -25,14 +25,14 @@ namespace ifem
     template <int dim>
     struct FSIProblem<dim>::SolidData
     {
-      std::string                              name;
+      std::string name;
       /** The CopyGroup the solid is a copy in, or -1. */
-      int                                      group = -1;
-      std::unique_ptr<solid::Solid<dim>>       solid;
+      int                                group = -1;
+      std::unique_ptr<solid::Solid<dim>> solid;
       /** The nodes on the solid's boundary (for the contact searches). */
       std::vector<unsigned int> surface_nodes;
       /** The smallest cell diameter of the reference mesh. */
-      double element_size = 0;
+      double                                   element_size = 0;
       std::unique_ptr<coupling::Transfer<dim>> nodes, qpoints;
       /** The components the solid's Dirichlet boundaries hold, per node. */
       const std::vector<std::array<bool, dim>> &

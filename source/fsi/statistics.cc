@@ -221,9 +221,8 @@ namespace ifem
           for (const auto &g : copy_groups)
             std::cout << "  " << g.name << " x" << g.size << " ("
                       << std::setprecision(5) << st.last_value(g.name + "_x")
-                      << ", " << st.last_value(g.name + "_y")
-                      << ") max dV/V " << std::setprecision(2)
-                      << std::scientific
+                      << ", " << st.last_value(g.name + "_y") << ") max dV/V "
+                      << std::setprecision(2) << std::scientific
                       << st.last_value(g.name + "_max_volume_change")
                       << std::defaultfloat << " clusters "
                       << st.last_value(g.name + "_clusters");

@@ -177,9 +177,9 @@ namespace ifem
       std::vector<std::unique_ptr<InteractionTerm<dim>>> created;
       for (unsigned int t = 0; t < terms.size(); ++t)
         {
-          const std::string             &name  = terms[t];
-          const std::string             &label = labels[t];
-          const ForceTermRegistry::Entry *e = ForceTermRegistry::find(name);
+          const std::string              &name  = terms[t];
+          const std::string              &label = labels[t];
+          const ForceTermRegistry::Entry *e     = ForceTermRegistry::find(name);
           if (e == nullptr)
             throw unknown_term(name);
           const InputError undeclared(
@@ -241,7 +241,8 @@ namespace ifem
       for (unsigned int i = 0; i < solid_names.size(); ++i)
         {
           const std::string &n = solid_names[i];
-          if (n.size() > prefix.size() && n.compare(0, prefix.size(), prefix) == 0
+          if (n.size() > prefix.size()
+              && n.compare(0, prefix.size(), prefix) == 0
               && std::all_of(n.begin() + prefix.size(), n.end(), [](char c) {
                    return std::isdigit(static_cast<unsigned char>(c));
                  }))

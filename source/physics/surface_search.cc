@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <iterator>
+#include <map>
 #include <numeric>
 
 namespace ifem
@@ -77,8 +77,9 @@ namespace ifem
     }
 
     unsigned int
-    count_clusters(const unsigned int                                        n,
-                   const std::vector<std::pair<unsigned int, unsigned int>> &pairs)
+    count_clusters(
+      const unsigned int                                        n,
+      const std::vector<std::pair<unsigned int, unsigned int>> &pairs)
     {
       std::vector<unsigned int> parent(n);
       std::iota(parent.begin(), parent.end(), 0u);

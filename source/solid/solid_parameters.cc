@@ -8,12 +8,11 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
-
 #include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <sstream>
 
 #include <Amesos.h>
@@ -508,8 +507,8 @@ namespace ifem
                        fe,
                        quad,
                        update_quadrature_points | update_JxW_values);
-      Tensor<1, dim>    moment;
-      double            volume = 0;
+      Tensor<1, dim>       moment;
+      double               volume = 0;
       for (const auto &cell : tria.active_cell_iterators())
         {
           fv.reinit(cell);

@@ -60,25 +60,24 @@ namespace
   test_list()
   {
     ParameterHandler prm;
-    auto             p = make(prm,
-                  {{"disc/Mesh/Grid generator", "hyper_rectangle"},
-                               {"disc/Mesh/Grid arguments",
-                                "-0.1, -0.05 : 0.1, 0.05 : false"},
-                               {"disc/Mesh/Global refinements", "2"},
-                               {"disc/Copies/Angles", "0; 1.5707963267948966; 0.5"}});
-    const double     positions[3][2] = {{0.3, 0.3}, {0.7, 0.3}, {0.5, 0.7}};
-    bool             names = p->n_solids() == 3;
-    double           centroid_error = 0, area_error = 0;
+    auto             p
+      = make(prm,
+             {{"disc/Mesh/Grid generator", "hyper_rectangle"},
+              {"disc/Mesh/Grid arguments", "-0.1, -0.05 : 0.1, 0.05 : false"},
+              {"disc/Mesh/Global refinements", "2"},
+              {"disc/Copies/Angles", "0; 1.5707963267948966; 0.5"}});
+    const double positions[3][2] = {{0.3, 0.3}, {0.7, 0.3}, {0.5, 0.7}};
+    bool         names           = p->n_solids() == 3;
+    double       centroid_error = 0, area_error = 0;
     std::array<double, 3> width, height;
     for (unsigned int i = 0; i < p->n_solids() && i < 3; ++i)
       {
         names = names && p->solid_name(i) == "disc_" + std::to_string(i + 1);
-        const auto in = integrals(*p, i);
-        centroid_error
-          = std::max({centroid_error,
-                      std::abs(in.centroid[0] - positions[i][0]),
-                      std::abs(in.centroid[1] - positions[i][1])});
-        area_error = std::max(area_error, std::abs(in.volume - 0.02));
+        const auto in  = integrals(*p, i);
+        centroid_error = std::max({centroid_error,
+                                   std::abs(in.centroid[0] - positions[i][0]),
+                                   std::abs(in.centroid[1] - positions[i][1])});
+        area_error     = std::max(area_error, std::abs(in.volume - 0.02));
         double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
         for (const auto &x : p->get_solid(i).reference_positions())
           {
@@ -114,10 +113,10 @@ namespace
                unsigned int      &n_warnings,
                bool              &warned_pair)
   {
-    ifem_tests::Overrides o = {
-      {"disc/Copies/Positions", "0.2, 0.3; 0.41, 0.3; 0.75, 0.3; 0.5, 0.75"},
-      {"disc/Copies/Cluster distance", distance},
-      {"Output/Output directory", output}};
+    ifem_tests::Overrides o
+      = {{"disc/Copies/Positions", "0.2, 0.3; 0.41, 0.3; 0.75, 0.3; 0.5, 0.75"},
+         {"disc/Copies/Cluster distance", distance},
+         {"Output/Output directory", output}};
     std::string text = prm_text;
     if (!terms.empty())
       text += "subsection Interactions\n set Terms = morse\n subsection "
@@ -128,14 +127,16 @@ namespace
     std::ostringstream sink;
     std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
     std::streambuf    *errors  = std::cerr.rdbuf(sink.rdbuf());
-    auto p = ifem_tests::make_fsi_problem<2>(prm, text, o);
+    auto               p       = ifem_tests::make_fsi_problem<2>(prm, text, o);
     p->run();
     std::cout.rdbuf(console);
     std::cerr.rdbuf(errors);
+    // rank 0 writes statistics.csv
+    MPI_Barrier(MPI_COMM_WORLD);
     const auto &w = p->near_contact_warnings();
     n_warnings    = w.size();
     warned_pair   = w.size() == 1 && w[0].first == 0 && w[0].second == 1;
-    const std::string log = sink.str();
+    const std::string log     = sink.str();
     unsigned int      printed = 0;
     for (size_t at = log.find("fsi: warning"); at != std::string::npos;
          at        = log.find("fsi: warning", at + 1))
@@ -154,7 +155,8 @@ namespace
   {
     unsigned int n_warnings = 0;
     bool         pair       = false;
-    auto c = run_clusters("0.02", "", "output-copies-clusters", n_warnings, pair);
+    auto         c
+      = run_clusters("0.02", "", "output-copies-clusters", n_warnings, pair);
     const double mean_x = (0.2 + 0.41 + 0.75 + 0.5) / 4,
                  mean_y = (0.3 * 3 + 0.75) / 4;
     std::cout << "clusters at 0.02: " << c["disc_clusters"].front()
@@ -169,46 +171,56 @@ namespace
     ifem_tests::check_close("suspension x", c["disc_x"].front(), mean_x, 1e-12);
     ifem_tests::check_close("suspension y", c["disc_y"].front(), mean_y, 1e-12);
     ifem_tests::check_close("mean dV/V at 0",
-                            c["disc_mean_volume_change"].front(), 0, 1e-14);
+                            c["disc_mean_volume_change"].front(),
+                            0,
+                            1e-14);
     ifem_tests::check_close("max dV/V at 0",
-                            c["disc_max_volume_change"].front(), 0, 1e-14);
+                            c["disc_max_volume_change"].front(),
+                            0,
+                            1e-14);
     ifem_tests::check("no per-cell columns", c.count("disc_1_x") == 0);
     ifem_tests::check("one warning, for disc_1 and disc_2", pair);
 
-    c = run_clusters("0.2", "morse", "output-copies-clusters-morse",
-                     n_warnings, pair);
+    c = run_clusters("0.2",
+                     "morse",
+                     "output-copies-clusters-morse",
+                     n_warnings,
+                     pair);
     std::cout << "clusters at 0.2: " << c["disc_clusters"].front()
               << "; warnings with morse disc:disc " << n_warnings << std::endl;
     ifem_tests::check("2 clusters", c["disc_clusters"].front() == 2);
     ifem_tests::check("no warning with a term", n_warnings == 0);
 
-    ParameterHandler prm;
-    auto             p = make(prm,
+    ParameterHandler   prm;
+    auto               p = make(prm,
                   {{"disc/Copies/Statistics per cell", "true"},
-                               {"Output/Output directory", "output-copies-cells"},
-                               {"Time stepping/End time", "0"}});
+                                 {"Output/Output directory", "output-copies-cells"},
+                                 {"Time stepping/End time", "0"}});
     std::ostringstream sink;
     std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());
     p->setup();
     std::cout.rdbuf(console);
+    MPI_Barrier(MPI_COMM_WORLD);
     c = ifem_tests::read_csv("output-copies-cells/statistics.csv");
-    ifem_tests::check("per-cell columns", c.count("disc_3_volume_change") == 1
-                                            && c.count("disc_clusters") == 1);
+    ifem_tests::check("per-cell columns",
+                      c.count("disc_3_volume_change") == 1
+                        && c.count("disc_clusters") == 1);
   }
 
   void
   test_packing()
   {
-    ParameterHandler prm;
-    auto             p = make(prm,
+    ParameterHandler   prm;
+    auto               p       = make(prm,
                   {{"disc/Copies/Positions", ""},
-                               {"disc/Copies/Packing fraction", "0.3"},
-                               {"disc/Copies/Seed", "7"}});
-    const double area = integrals(*p, 0).volume;
-    const unsigned int n = std::ceil(0.3 / area);
+                                       {"disc/Copies/Packing fraction", "0.3"},
+                                       {"disc/Copies/Seed", "7"}});
+    const double       area    = integrals(*p, 0).volume;
+    const unsigned int n       = std::ceil(0.3 / area);
     double             closest = 1e9, lo = 1e9, hi = -1e9;
-    std::cout << "packing: " << p->n_solids() << " copies of area " << area
-              << " (expected " << n << ")" << std::endl;
+    std::cout << std::setprecision(10) << "packing: " << p->n_solids()
+              << " copies of area " << area << " (expected " << n << ")"
+              << std::endl;
     for (unsigned int i = 0; i < p->n_solids(); ++i)
       {
         const auto  c = integrals(*p, i).centroid;
@@ -222,8 +234,8 @@ namespace
         for (unsigned int j = 0; j < i; ++j)
           closest = std::min(closest, (integrals(*p, j).centroid - c).norm());
         std::cout << std::setprecision(10) << "  " << p->solid_name(i) << " ("
-                  << c[0] << ", " << c[1] << ") first node (" << x[0][0]
-                  << ", " << x[0][1] << ")" << std::endl;
+                  << c[0] << ", " << c[1] << ") first node (" << x[0][0] << ", "
+                  << x[0][1] << ")" << std::endl;
       }
     std::cout << std::setprecision(6) << "closest centroids " << closest
               << ", nodes in [" << lo << ", " << hi << "]" << std::endl;
@@ -239,8 +251,11 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ifstream                    in(argv[1]);
-  std::stringstream                s;
+  // the stored output is rank 0's
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+    std::cout.rdbuf(nullptr);
+  std::ifstream     in(argv[1]);
+  std::stringstream s;
   s << in.rdbuf();
   prm_text = s.str();
   test_list();

@@ -131,9 +131,8 @@ main(int argc, char **argv)
             diff = std::max(diff, (f1[k][a] - f2[k][a]).norm());
             size = std::max(size, f1[k][a].norm());
           }
-      std::cout << std::setprecision(3) << n << " | " << n * s0.size()
-                << " | " << t_tree << " | " << t_pair << " | "
-                << t_quadrature << " | "
+      std::cout << std::setprecision(3) << n << " | " << n * s0.size() << " | "
+                << t_tree << " | " << t_pair << " | " << t_quadrature << " | "
                 << (size > 0 ? diff / size : 0.) << std::endl;
       ifem_tests::check("the searches agree", diff <= 1e-12 * size);
     }

@@ -50,19 +50,19 @@ namespace
                              "false\n set Global refinements = 1\nend\n"
                              "subsection Solid\n set Finite element degree = "
                              "2\nend\n";
-    ParameterHandler prm;
+    ParameterHandler  prm;
     solid::Solid<2>::declare_parameters(prm);
     ifem::parse_parameters(prm, text, "test", {});
     solid::SolidParameters<2> p;
     p.parse_parameters(prm);
-    std::mt19937                           random(5);
-    std::uniform_real_distribution<double> u(-1., 1.);
+    std::mt19937                                  random(5);
+    std::uniform_real_distribution<double>        u(-1., 1.);
     std::vector<std::unique_ptr<solid::Solid<2>>> discs;
     for (unsigned int k = 0; k < n_discs; ++k)
       {
-        auto                   q = p;
-        solid::Placement<2>    place;
-        place.position = Point<2>(0.24 * (k % 4) + 0.01 * u(random),
+        auto                q = p;
+        solid::Placement<2> place;
+        place.position  = Point<2>(0.24 * (k % 4) + 0.01 * u(random),
                                   0.24 * (k / 4) + 0.01 * u(random));
         place.angles[0] = 3. * u(random);
         q.placement     = {place};
@@ -110,11 +110,11 @@ namespace
       for (unsigned int i = 0; i < s.size(); ++i)
         views.push_back({names[i], x[i], v[i], surfaces[i]});
     }
-    std::vector<std::string>                   names = disc_names();
-    std::vector<solid::SurfaceQuadrature<2>>   surfaces;
-    std::vector<std::vector<Point<2>>>         x;
-    std::vector<std::vector<Tensor<1, 2>>>     v;
-    std::vector<physics::SolidView<2>>         views;
+    std::vector<std::string>                 names = disc_names();
+    std::vector<solid::SurfaceQuadrature<2>> surfaces;
+    std::vector<std::vector<Point<2>>>       x;
+    std::vector<std::vector<Tensor<1, 2>>>   v;
+    std::vector<physics::SolidView<2>>       views;
   };
 
   using Forces = std::vector<std::vector<Tensor<1, 2>>>;
@@ -148,11 +148,10 @@ namespace
     const auto  discs = make_discs();
     const Views views(discs);
 
-    const auto all = make_terms("morse", morse("morse", "all"));
-    Forces     f_all = zero_forces(views);
-    const double e_all
-      = all.front()->add_nodal_forces(views.views, 0., f_all);
-    const auto &potential
+    const auto   all   = make_terms("morse", morse("morse", "all"));
+    Forces       f_all = zero_forces(views);
+    const double e_all = all.front()->add_nodal_forces(views.views, 0., f_all);
+    const auto  &potential
       = dynamic_cast<const physics::SurfacePairPotential<2> &>(*all.front());
     Forces       f_pair = zero_forces(views);
     const double e_pair
@@ -176,14 +175,14 @@ namespace
     for (const auto &t : each)
       e_sum += t->add_nodal_forces(views.views, 0., f_sum);
 
-    const auto group = make_terms("morse", morse("morse", "disc:disc"));
-    Forces     f_group = zero_forces(views);
+    const auto   group   = make_terms("morse", morse("morse", "disc:disc"));
+    Forces       f_group = zero_forces(views);
     const double e_group
       = group.front()->add_nodal_forces(views.views, 0., f_group);
 
-    const auto [d_pair, size] = difference(f_all, f_pair);
-    const auto d_sum          = difference(f_all, f_sum).first;
-    const auto d_group        = difference(f_all, f_group).first;
+    const auto [d_pair, size]  = difference(f_all, f_pair);
+    const auto   d_sum         = difference(f_all, f_sum).first;
+    const auto   d_group       = difference(f_all, f_group).first;
     unsigned int n_interacting = 0;
     for (const auto &t : each)
       {
@@ -192,8 +191,8 @@ namespace
           ++n_interacting;
       }
     std::cout << "10 discs, " << n_pairs << " pairs, " << n_interacting
-              << " within the cut-off; energy " << e_all
-              << "; max |f| " << size << std::endl;
+              << " within the cut-off; energy " << e_all << "; max |f| " << size
+              << std::endl;
     std::cout << "one tree vs per pair: |dE|/|E| "
               << std::abs(e_all - e_pair) / std::abs(e_all)
               << ", max |df| / max |f| " << d_pair / size << std::endl;
@@ -201,18 +200,16 @@ namespace
               << std::abs(e_all - e_sum) / std::abs(e_all)
               << ", max |df| / max |f| " << d_sum / size << std::endl;
     ifem_tests::check("pairs interact", n_interacting >= 12 && size > 0);
-    ifem_tests::check("per pair: energy", std::abs(e_all - e_pair)
-                                            <= 1e-13 * std::abs(e_all));
+    ifem_tests::check("per pair: energy",
+                      std::abs(e_all - e_pair) <= 1e-13 * std::abs(e_all));
     ifem_tests::check("per pair: forces", d_pair <= 1e-13 * size);
     ifem_tests::check("sum of pairs: energy",
                       std::abs(e_all - e_sum) <= 1e-13 * std::abs(e_all));
     ifem_tests::check("sum of pairs: forces", d_sum <= 1e-13 * size);
-    ifem_tests::check("disc:disc is all",
-                      e_group == e_all && d_group == 0.);
+    ifem_tests::check("disc:disc is all", e_group == e_all && d_group == 0.);
 
     // disc:disc_3: the nine pairs with disc_3
-    const auto with3
-      = make_terms("morse", morse("morse", "disc:disc_3"));
+    const auto  with3 = make_terms("morse", morse("morse", "disc:disc_3"));
     const auto &p3
       = dynamic_cast<const physics::SurfacePairPotential<2> &>(*with3.front());
     bool ok = p3.pairs().size() == n_discs - 1;
@@ -225,9 +222,9 @@ namespace
   void
   test_labels()
   {
-    const auto terms = make_terms("near:morse, far:morse",
-                                  morse("near", "disc_1:disc_2")
-                                    + morse("far", "disc:disc"));
+    const auto terms
+      = make_terms("near:morse, far:morse",
+                   morse("near", "disc_1:disc_2") + morse("far", "disc:disc"));
     const auto &near
       = dynamic_cast<const physics::SurfacePairPotential<2> &>(*terms[0]);
     const auto &far

@@ -23,14 +23,13 @@
 #include <deal.II/base/timer.h>
 
 #include <deal.II/grid/tria.h>
-
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <array>
-#include <utility>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ifem
@@ -411,10 +410,10 @@ namespace ifem
       std::vector<std::string> solid_names;
       std::vector<CopyGroup>   copy_groups;
       /** The coarse fluid mesh (serial), for placing copies. */
-      std::unique_ptr<Triangulation<dim>> coarse_fluid_mesh;
+      std::unique_ptr<Triangulation<dim>>                coarse_fluid_mesh;
       std::vector<std::pair<unsigned int, unsigned int>> warned_pairs;
-      std::unique_ptr<Statistics>               statistics;
-      std::unique_ptr<PVDRecord>                fluid_record;
+      std::unique_ptr<Statistics>                        statistics;
+      std::unique_ptr<PVDRecord>                         fluid_record;
       /** Per velocity component, the locally owned fluid DoFs. */
       std::vector<IndexSet> component_dofs;
       /** The fluid's du/dt of the step, for the monitors. */

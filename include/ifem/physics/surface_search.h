@@ -36,8 +36,9 @@ namespace ifem
      * with the edges @p pairs (union-find).
      */
     unsigned int
-    count_clusters(const unsigned int                                        n,
-                   const std::vector<std::pair<unsigned int, unsigned int>> &pairs);
+    count_clusters(
+      const unsigned int                                        n,
+      const std::vector<std::pair<unsigned int, unsigned int>> &pairs);
   } // namespace physics
 } // namespace ifem
 

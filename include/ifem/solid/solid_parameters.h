@@ -15,11 +15,9 @@
 #include <deal.II/base/types.h>
 
 #include <deal.II/fe/component_mask.h>
-
 #include <deal.II/grid/tria.h>
 
 #include <array>
-
 #include <string>
 #include <utility>
 #include <vector>
