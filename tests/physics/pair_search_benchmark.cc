@@ -1,6 +1,6 @@
 // The cost of a surface pair potential over many solids (doc/benchmarks.md,
-// "Many cells"): N copies of a disc (R = 0.1, Q1, 2 refinements: 32
-// boundary faces, 64 surface points) on a square lattice with gaps of
+// "Many cells"): N copies of a disc (R = 0.1, Q1, 2 refinements: 16
+// boundary faces, 32 surface points) on a square lattice with gaps of
 // 0.02 below the cut-off 0.05, morse with `Pairs = all`. Per N: the wall
 // time of one evaluation with one tree over all surface points
 // (add_nodal_forces) and pair by pair with a tree per solid
