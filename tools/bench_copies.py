@@ -3,7 +3,7 @@
 
     tools/bench_copies.py [--ifem build/ifem] [--steps 10] [--ranks 1] N ...
 
-For each N: a lid-driven cavity (unit box, 64 x 64 Q2/Q1 cells, Re 100) with
+For each N: a lid-driven cavity (unit box, 64 x 64 stabilized Q1/Q1 cells, Re 100) with
 N copies of a disc (R = 0.03, 20 Q1 cells) on a square lattice (spacing
 0.8 / side) placed by `disc/Copies/Positions`, morse between the copies
 (`Pairs = disc:disc`), explicit coupling, dt = 0.005. Prints N, the solid
@@ -136,6 +136,8 @@ def main():
                     if not k.startswith("fluid") and k != "output")
         terms = sections.get("physics: interaction terms", 0.)
         nodes = sum(int(m) for m in re.findall(r"solid '[^']*' (\d+) nodes", run.stdout))
+        nodes += sum(int(k) * int(m) for k, m in re.findall(
+            r"(\d+) copies of '[^']*' \([^)]*\) of (\d+) nodes", run.stdout))
         steps = len(walls)
         print("%d | %d | %.3g | %.3g | %.3g | %.3g | %.0f" % (
             n, nodes, sum(walls) / steps, fluid / steps, other / steps,

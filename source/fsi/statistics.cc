@@ -14,6 +14,7 @@
 
 #include <deal.II/fe/fe_values.h>
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -225,7 +226,7 @@ namespace ifem
                       << std::setprecision(2) << std::scientific
                       << st.last_value(g.name + "_max_volume_change")
                       << std::defaultfloat << " clusters "
-                      << st.last_value(g.name + "_clusters");
+                      << std::lround(st.last_value(g.name + "_clusters"));
           std::cout << "  wall " << std::setprecision(3) << wall << " s"
                     << std::endl;
         }
