@@ -430,12 +430,12 @@ namespace ifem
                     << " DoFs; ";
           for (const auto &s : solids)
             if (s->group < 0)
-              std::cout << "solid '" << s->name << "' "
-                        << s->solid->n_nodes() << " nodes; ";
+              std::cout << "solid '" << s->name << "' " << s->solid->n_nodes()
+                        << " nodes; ";
           for (const auto &g : copy_groups)
-            std::cout << g.size << " copies of '" << g.name << "' ("
-                      << g.name << "_1...) of "
-                      << solids[g.first]->solid->n_nodes() << " nodes; ";
+            std::cout << g.size << " copies of '" << g.name << "' (" << g.name
+                      << "_1...) of " << solids[g.first]->solid->n_nodes()
+                      << " nodes; ";
           std::cout << Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
                     << coupling_scheme_name(params.scheme) << " coupling"
                     << std::endl;
