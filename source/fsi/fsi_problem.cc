@@ -9,6 +9,7 @@
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/monitors.h>
 #include <ifem/fluid/navier_stokes.h>
+#include <ifem/fsi/copies.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/fsi/implicit_elasticity.h>
 #include <ifem/physics/electric_field.h>
@@ -81,6 +82,7 @@ namespace ifem
           prm.enter_subsection("Re-entry");
           ReEntryParameters::declare_parameters(prm);
           prm.leave_subsection();
+          CopiesParameters<dim>::declare_parameters(prm);
           prm.leave_subsection();
         }
     }
@@ -158,10 +160,16 @@ namespace ifem
             = std::make_unique<coupling::Transfer<dim>>(coupling_params);
           solids.push_back(std::move(s));
         }
+      create_solids(name);
       for (const auto &name : params.force_solids)
-        force_solids.push_back(
-          std::find(params.solids.begin(), params.solids.end(), name)
-          - params.solids.begin());
+        for (const unsigned int i : physics::solids_named(name, solid_names))
+          {
+            if (solids[i]->group >= 0
+                && !copy_groups[solids[i]->group].per_cell_statistics)
+              throw InputError("FSI/Force solids: '" + name + "' needs " + name
+                               + "/Copies/Statistics per cell = true");
+            force_solids.push_back(i);
+          }
       if (!force_solids.empty())
         {
           if (monitors->get_force_boundary_ids().empty())
@@ -172,7 +180,7 @@ namespace ifem
         }
       interaction_params.parse_parameters(prm);
       interaction_terms
-        = interaction_params.create_terms<dim>(prm, params.solids);
+        = interaction_params.create_terms<dim>(prm, solid_names);
       interaction_energies.assign(interaction_terms.size(), 0.);
       parse_electric_field_parameters();
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
@@ -248,6 +256,13 @@ namespace ifem
     {
       AssertIndexRange(i, solids.size());
       solids[i]->terms.push_back(std::move(term));
+    }
+
+    template <int dim>
+    const std::vector<std::pair<unsigned int, unsigned int>> &
+    FSIProblem<dim>::near_contact_warnings() const
+    {
+      return warned_pairs;
     }
 
     template <int dim>
@@ -482,7 +497,12 @@ namespace ifem
                     << " cells, " << ns->get_dof_handler().n_dofs()
                     << " DoFs; ";
           for (const auto &s : solids)
-            std::cout << "solid '" << s->name << "' " << s->solid->n_nodes()
+            if (s->group < 0)
+              std::cout << "solid '" << s->name << "' " << s->solid->n_nodes()
+                        << " nodes; ";
+          for (const auto &g : copy_groups)
+            std::cout << g.size << " copies of '" << g.name << "' (" << g.name
+                      << "_1...) of " << solids[g.first]->solid->n_nodes()
                       << " nodes; ";
           std::cout << Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
                     << coupling_scheme_name(params.scheme) << " coupling"

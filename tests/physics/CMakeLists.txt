@@ -23,3 +23,10 @@ ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS ba
 # The pair potentials through periodic boundaries: the same as inside the
 # box at the same separation; a disc and its own images.
 ifem_add_test(NAME physics_periodic_potentials SOURCE periodic_potentials.cc COMPONENTS base solid physics)
+# Many solids: one tree over all surface points against the per-pair
+# search and the sum of one-pair terms; the copies' group name in Pairs;
+# two terms of one type by labels (doc/physics.md).
+ifem_add_test(NAME physics_surface_potentials_many SOURCE surface_potentials_many.cc COMPONENTS base solid physics)
+# The pair term's time per evaluation for 1, 10, 100, 1000 cells, one tree
+# against per pair (doc/benchmarks.md; times decide nothing).
+ifem_add_test(NAME physics_pair_search_benchmark SOURCE pair_search_benchmark.cc COMPONENTS base solid physics LABELS benchmark TIMEOUT 3600)
