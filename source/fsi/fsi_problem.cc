@@ -110,57 +110,7 @@ namespace ifem
       coupling_params.parse_parameters(prm);
 
       for (const auto &name : params.solids)
-        {
-          auto s  = std::make_unique<SolidData>();
-          s->name = name;
-          try
-            {
-              prm.enter_subsection(name);
-            }
-          catch (...)
-            {
-              throw InputError("FSI/Solids: no subsection '" + name
-                               + "' was declared (a --set of FSI/Solids "
-                                 "cannot add solids; name them in the file)");
-            }
-          try
-            {
-              solid::SolidParameters<dim> solid_params;
-              solid_params.parse_parameters(prm);
-              prm.enter_subsection("Re-entry");
-              s->re_entry_parameters.parse_parameters(prm);
-              prm.leave_subsection();
-              prm.leave_subsection();
-              for (const auto &entry : solid_params.set_entries_unused_in_fsi())
-                throw InputError(entry
-                                 + ": not used by Problem type = fsi (the "
-                                   "solid moves with the fluid, FSI/Gravity "
-                                   "acts on it, and the FSI Output decides "
-                                   "its output); remove the entry");
-              // The solid's field files go into a folder of the FSI output.
-              solid_params.output.directory    = output.file(name);
-              solid_params.output.write_fields = output.write_fields;
-              s->solid
-                = std::make_unique<solid::Solid<dim>>(solid_params, comm);
-            }
-          catch (const InputError &e)
-            {
-              throw InputError(name + "/" + e.what());
-            }
-          s->rigid = std::find(params.rigid_solids.begin(),
-                               params.rigid_solids.end(),
-                               name)
-                     != params.rigid_solids.end();
-          if (s->rigid && s->solid->has_clamped_components())
-            throw InputError(name
-                             + "/Solid/Dirichlet boundaries: a rigid solid "
-                               "(FSI/Rigid solids) cannot be held");
-          s->nodes = std::make_unique<coupling::Transfer<dim>>(coupling_params);
-          s->qpoints
-            = std::make_unique<coupling::Transfer<dim>>(coupling_params);
-          solids.push_back(std::move(s));
-        }
-      create_solids(name);
+        create_solids(name);
       for (const auto &name : params.force_solids)
         for (const unsigned int i : physics::solids_named(name, solid_names))
           {

@@ -205,10 +205,6 @@ namespace ifem
       std::vector<std::vector<Tensor<1, dim>>> &forces) const
     {
       (void)time;
-      // through periodic boundaries the pairs meet at the images' shifts,
-      // which the search per pair handles
-      if (this->periodic_box.any())
-        return add_nodal_forces_per_pair(solids, forces);
       namespace bgi        = boost::geometry::index;
       const double phi_c   = phi(cutoff);
       const double cutoff2 = cutoff * cutoff;
@@ -221,6 +217,19 @@ namespace ifem
           if (a == b)
             self[a] = true;
         }
+      // Across periodic boundaries each solid is taken at the period that
+      // holds the centre of its surface's bounding box (so that it stays
+      // continuous), and every point also meets the others at the
+      // neighbouring period shifts.
+      std::vector<Tensor<1, dim>> shift_of(solids.size());
+      if (this->periodic_box.any())
+        for (unsigned int s = 0; s < solids.size(); ++s)
+          if (involved[s] && solids[s].surface.size() > 0)
+            shift_of[s] = this->periodic_box.wrap_shift(
+              BoundingBox<dim>(solids[s].surface.points).center());
+      std::vector<Tensor<1, dim>> translations(1);
+      for (const auto &t : this->periodic_box.image_shifts())
+        translations.push_back(t);
       // one tree over the surface points of all of them
       std::vector<Point<dim>>   points;
       std::vector<unsigned int> owner, local;
@@ -228,13 +237,14 @@ namespace ifem
         if (involved[s])
           for (unsigned int p = 0; p < solids[s].surface.size(); ++p)
             {
-              points.push_back(solids[s].surface.points[p]);
+              points.push_back(solids[s].surface.points[p] + shift_of[s]);
               owner.push_back(s);
               local.push_back(p);
             }
       if (points.empty())
         return 0.;
-      const auto tree = pack_rtree_of_indices(points);
+      const auto             tree = pack_rtree_of_indices(points);
+      const BoundingBox<dim> all(points);
 
       double                                   energy = 0;
       std::vector<std::vector<Tensor<1, dim>>> g(solids.size());
@@ -256,48 +266,60 @@ namespace ifem
                 std::sort(n.begin(), n.end());
             }
           for (unsigned int p = 0; p < A.size(); ++p)
-            {
-              const Point<dim> &x  = A.points[p];
-              Point<dim>        lo = x, hi = x;
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  lo[d] -= cutoff;
-                  hi[d] += cutoff;
-                }
-              near.clear();
-              tree.query(bgi::intersects(BoundingBox<dim>({lo, hi})),
-                         std::back_inserter(near));
-              // a fixed summation order (by solid, then point), whatever
-              // the tree's
-              std::sort(near.begin(), near.end());
-              for (const unsigned int i : near)
-                {
-                  const unsigned int b = owner[i], q = local[i];
-                  // each unordered pair once: from its first solid
-                  if (b < a)
-                    continue;
-                  if (b == a)
-                    {
-                      if (!self[a] || q <= p
-                          || share_a_node(sorted_nodes[A.point_face[p]],
-                                          sorted_nodes[A.point_face[q]]))
-                        continue;
-                    }
-                  else if (!acts_between(a, b))
-                    continue;
-                  const auto          &B  = solids[b].surface;
-                  const Tensor<1, dim> dx = x - B.points[q];
-                  const double         r2 = dx.norm_square();
-                  if (!(r2 < cutoff2) || r2 == 0.)
-                    continue;
-                  const double r = std::sqrt(r2);
-                  const double w = A.weights[p] * B.weights[q];
-                  energy += (phi(r) - phi_c) * w;
-                  const Tensor<1, dim> gp = (dphi(r) * w / r) * dx;
-                  g[a][p] += gp;
-                  g[b][q] -= gp;
-                }
-            }
+            for (const auto &translation : translations)
+              {
+                const bool       image = translation.norm_square() > 0.;
+                const Point<dim> x  = A.points[p] + shift_of[a] + translation;
+                Point<dim>       lo = x, hi = x;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    lo[d] -= cutoff;
+                    hi[d] += cutoff;
+                  }
+                const BoundingBox<dim> box({lo, hi});
+                if (image
+                    && box.get_neighbor_type(all)
+                         == NeighborType::not_neighbors)
+                  continue;
+                near.clear();
+                tree.query(bgi::intersects(box), std::back_inserter(near));
+                // a fixed summation order (by solid, then point), whatever
+                // the tree's
+                std::sort(near.begin(), near.end());
+                for (const unsigned int i : near)
+                  {
+                    const unsigned int b = owner[i], q = local[i];
+                    // each unordered pair once: from its first solid
+                    if (b < a)
+                      continue;
+                    double factor = 1.;
+                    if (b == a)
+                      {
+                        if (!self[a])
+                          continue;
+                        if (image)
+                          // met at t and at -t: each counts half
+                          factor = 0.5;
+                        else if (q <= p
+                                 || share_a_node(sorted_nodes[A.point_face[p]],
+                                                 sorted_nodes[A.point_face[q]]))
+                          continue;
+                      }
+                    else if (!acts_between(a, b))
+                      continue;
+                    const auto          &B  = solids[b].surface;
+                    const Tensor<1, dim> dx = x - points[i];
+                    const double         r2 = dx.norm_square();
+                    if (!(r2 < cutoff2) || r2 == 0.)
+                      continue;
+                    const double r = std::sqrt(r2);
+                    const double w = factor * A.weights[p] * B.weights[q];
+                    energy += (phi(r) - phi_c) * w;
+                    const Tensor<1, dim> gp = (dphi(r) * w / r) * dx;
+                    g[a][p] += gp;
+                    g[b][q] -= gp;
+                  }
+              }
         }
       for (unsigned int s = 0; s < solids.size(); ++s)
         if (involved[s])

@@ -17,10 +17,10 @@ ifem_add_test(NAME fsi_momentum SOURCE momentum.cc COMPONENTS fsi)
 # Interactions/Terms in every coupling scheme: two discs under a Morse
 # attraction approach as mirror images; a counting term is evaluated once
 # per coupling iteration, ends each step once and is restored from a
-# checkpoint; 1 and 2 ranks.
-foreach(_np 1 2)
+# checkpoint; 1, 2 and 3 ranks print the same numbers (the stored output).
+foreach(_np 1 2 3)
   ifem_add_test(NAME fsi_interactions SOURCE interactions.cc COMPONENTS fsi
-    MPI ${_np})
+    MPI ${_np} NUMDIFF_REL 1e-8 NUMDIFF_ABS 1e-12)
 endforeach()
 # Electrophoresis (Eq. 15) with the field solved by the driver: a charged
 # disc between plate electrodes moves as the same disc under the equivalent

@@ -15,6 +15,7 @@
 // end_time_step() once per accepted step, and its state saved in
 // checkpoint.fsi and restored by Output/Restart (4 steps, restart, 2 more:
 // 6 steps counted).
+// What it prints is stored: 1, 2 and 3 ranks give the same numbers.
 #include <ifem/base/exceptions.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/physics/interaction_term.h>
@@ -22,6 +23,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <istream>
 #include <ostream>
@@ -193,9 +195,10 @@ subsection Interactions
       asym = std::max({asym,
                        std::abs(xa[n] + xb[n] - 1.),
                        std::abs(c["A_y"][n] - c["B_y"][n])});
-    std::cout << scheme << ": centroid distance " << gap0 << " -> " << gap
-              << ", mirror asymmetry " << asym << ", morse_energy " << e[1]
-              << " -> " << e.back() << std::endl;
+    std::cout << std::setprecision(10) << scheme << ": centroid distance "
+              << gap0 << " -> " << gap << ", mirror asymmetry "
+              << ifem_tests::zero_roundoff(asym, 1e-12) << ", morse_energy "
+              << e[1] << " -> " << e.back() << std::endl;
     ifem_tests::check(scheme + ": 9 rows", xa.size() == 9 && e.size() == 9);
     ifem_tests::check(scheme + ": the discs approach", gap0 - gap > 1e-4);
     ifem_tests::check_close(scheme + ": mirror images", asym, 0., 1e-9);

@@ -11,6 +11,8 @@
 //     the nodes of the middle of A's top equals the 1d integral
 //     t_y = g int phi'(r) / r ds, r = sqrt(s^2 + g^2), |s| < sqrt(rc^2 -
 //     g^2), of the other surface, to 1e-6 relative (t_x to 1e-6 of t_y);
+//     in 3d (lennard-jones), a small block under a wide plate: the plane
+//     integral t_z = g int phi'(r) / r 2 pi rho d rho, to 1e-6;
 // (d) bad input: an unknown term name, an entry of a term not listed, a
 //     cut-off below r0, a negative strength, a pair naming a missing solid
 //     are InputErrors naming the entry.
@@ -250,6 +252,84 @@ namespace
       {A.get(), B.get()});
   }
 
+  /**
+   * (c) in 3d: a small block A (its top 0.3 x 0.3 at z = 0) under a wide
+   * plate B (its bottom at z = g, reaching r_c beyond A): on the nodes
+   * inside A's top the force per reference area equals the plane integral
+   * t_z = g int_0^{rho_c} phi'(r) / r 2 pi rho d rho, r = sqrt(rho^2 +
+   * g^2), of B's surface.
+   */
+  void
+  test_flat_3d(const std::string                   &term,
+               const std::string                   &entries,
+               const std::function<double(double)> &dphi,
+               const double                         g,
+               const double                         rc)
+  {
+    auto A = make_block<3>("6, 6, 1 : -0.15, -0.15, -1.6 : 0.15, 0.15, 0 : "
+                           "false",
+                           2);
+    auto B = make_block<3>("72, 72, 1 : -1.8, -1.8, 0 : 1.8, 1.8, 1.6 : "
+                           "false",
+                           2);
+    Vector<double> d(B->displacement().size());
+    for (const auto &dofs : B->node_dof_indices())
+      d[dofs[2]] = g;
+    B->set_displacement(d);
+    const auto                             t = make_term<3>(term, entries);
+    std::vector<std::vector<Tensor<1, 3>>> f;
+    evaluate<3>(*t, {A.get(), B.get()}, f);
+
+    const auto          surface = A->surface_quadrature();
+    std::vector<double> area(A->n_nodes(), 0.);
+    for (unsigned int p = 0; p < surface.size(); ++p)
+      if (std::abs(surface.points[p][2]) < 1e-12)
+        {
+          const auto &nodes = surface.face_nodes[surface.point_face[p]];
+          for (unsigned int k = 0; k < nodes.size(); ++k)
+            area[nodes[k]] += surface.shape_values[p][k] * surface.weights[p];
+        }
+    const double       rho_c = std::sqrt(rc * rc - g * g);
+    const QGauss<1>    gauss(10);
+    double             exact = 0;
+    const unsigned int n     = 4000;
+    for (unsigned int k = 0; k < n; ++k)
+      for (unsigned int q = 0; q < gauss.size(); ++q)
+        {
+          const double rho = rho_c * (k + gauss.point(q)[0]) / n;
+          const double r   = std::sqrt(rho * rho + g * g);
+          exact
+            += g * dphi(r) / r * 2. * M_PI * rho * gauss.weight(q) * rho_c / n;
+        }
+    double       err_z = 0, max_xy = 0;
+    unsigned int n_nodes = 0;
+    const auto  &X       = A->reference_positions();
+    for (unsigned int a = 0; a < X.size(); ++a)
+      if (std::abs(X[a][2]) < 1e-12 && std::abs(X[a][0]) < 0.15 - 1e-9
+          && std::abs(X[a][1]) < 0.15 - 1e-9)
+        {
+          ++n_nodes;
+          err_z = std::max(err_z, std::abs(f[0][a][2] / area[a] - exact));
+          max_xy
+            = std::max(max_xy, std::hypot(f[0][a][0], f[0][a][1]) / area[a]);
+        }
+    std::cout << "flat 3d " << term << " (g = " << g << ", rc = " << rc
+              << "): t_z exact = " << exact << ", max rel. error over "
+              << n_nodes << " nodes = " << err_z / std::abs(exact)
+              << ", max |t_xy| / |t_z| = " << max_xy / std::abs(exact)
+              << std::endl;
+    ifem_tests::check("flat 3d: nodes inside the top", n_nodes == 121);
+    ifem_tests::check_close("flat 3d " + term
+                              + ": t_z against the plane integral",
+                            err_z / std::abs(exact),
+                            0.,
+                            1e-6);
+    ifem_tests::check_close("flat 3d " + term + ": t_x, t_y",
+                            max_xy / std::abs(exact),
+                            0.,
+                            1e-6);
+  }
+
   /** (c) for one potential with phi'(r) @p dphi. */
   void
   test_flat(const std::string                   &term,
@@ -416,5 +496,15 @@ main(int argc, char **argv)
     },
     g,
     rc);
+  test_flat_3d(
+    "lennard-jones",
+    " set Pairs = A:B\n set Well depth = 1\n set Length = 0.2\n set "
+    "Cut-off radius = 1.5",
+    [](const double r) {
+      const double s6 = std::pow(0.2 / r, 6);
+      return -24. * (2. * s6 * s6 - s6) / r;
+    },
+    g,
+    1.5);
   return ifem_tests::exit_code();
 }

@@ -65,9 +65,7 @@ namespace ifem
       /**
        * The same forces and energy as add_nodal_forces(), pair by pair with
        * a tree per solid (each point of A queries B's tree): the reference
-       * the one-tree search is tested against, and the search that
-       * add_nodal_forces() uses when the fluid has periodic directions
-       * (it meets each pair at the shifts of the periodic images).
+       * the one-tree search is tested against.
        */
       double
       add_nodal_forces_per_pair(
