@@ -127,10 +127,10 @@ namespace ifem
           }
         s->re_entry_parameters = re_entry_parameters;
         // a group's copies are rigid if the group is
-        s->rigid = std::find(params.rigid_solids.begin(),
-                             params.rigid_solids.end(),
+        s->rigid = std::find(this->params.rigid_solids.begin(),
+                             this->params.rigid_solids.end(),
                              name)
-                   != params.rigid_solids.end();
+                   != this->params.rigid_solids.end();
         if (s->rigid && s->solid->has_clamped_components())
           throw InputError(name
                            + "/Solid/Dirichlet boundaries: a rigid solid "
