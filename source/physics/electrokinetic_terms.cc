@@ -103,15 +103,16 @@ namespace ifem
         {
           if (name.empty())
             continue;
-          const auto it
-            = std::find(solid_names.begin(), solid_names.end(), name);
-          if (it == solid_names.end())
+          const auto named = solids_named(name, solid_names);
+          if (named.empty())
             throw InputError(entry + ": '" + name
                              + "' is not one of FSI/Solids");
-          const auto i = static_cast<unsigned int>(it - solid_names.begin());
-          if (std::find(indices.begin(), indices.end(), i) != indices.end())
-            throw InputError(entry + ": '" + name + "' is named twice");
-          indices.push_back(i);
+          for (const unsigned int i : named)
+            {
+              if (std::find(indices.begin(), indices.end(), i) != indices.end())
+                throw InputError(entry + ": '" + name + "' is named twice");
+              indices.push_back(i);
+            }
         }
       if (indices.empty())
         throw InputError(entry + " is empty: name the solids or write all");

@@ -20,7 +20,8 @@ namespace ifem
   {
     /**
      * `Solids` of an electrokinetic term: a comma-separated list of names of
-     * `FSI/Solids`, or `all`. Returns their indices; InputError naming
+     * `FSI/Solids` (a solid with copies stands for all of them), or
+     * `all`. Returns their indices; InputError naming
      * @p entry for an unknown or repeated name or an empty list.
      */
     std::vector<unsigned int>
