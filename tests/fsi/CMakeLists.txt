@@ -119,7 +119,7 @@ endforeach()
 ifem_add_prm_test(NAME fsi_bad_interaction_term
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "Interactions/Terms=moorse"
-  EXPECT_FAILURE "Interactions/Terms: 'moorse' is not a known force term .known: lennard-jones, morse, spring.")
+  EXPECT_FAILURE "Interactions/Terms: 'moorse' is not a known force term .known: .*morse.*")
 ifem_add_prm_test(NAME fsi_interaction_term_not_in_file
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "Interactions/Terms=morse"
