@@ -80,10 +80,19 @@ namespace ifem
       ReEntryParameters re_entry_parameters;
       try
         {
-          copies.parse_parameters(prm, name);
           prm.enter_subsection("Re-entry");
           re_entry_parameters.parse_parameters(prm);
           prm.leave_subsection();
+        }
+      catch (const InputError &e)
+        {
+          prm.leave_subsection();
+          prm.leave_subsection();
+          throw InputError(name + "/" + e.what());
+        }
+      try
+        {
+          copies.parse_parameters(prm, name);
         }
       catch (const InputError &)
         {

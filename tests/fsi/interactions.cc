@@ -224,9 +224,10 @@ subsection Interactions
              output + "/statistics.csv")["coupling_iterations"])
         iterations += k;
     iterations = Utilities::MPI::max(iterations, MPI_COMM_WORLD);
-    std::cout << "counter: " << n_evaluations << " evaluations, " << iterations
-              << " coupling iterations, " << n_end_steps << " end-of-step calls"
-              << std::endl;
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << "counter: " << n_evaluations << " evaluations, "
+                << iterations << " coupling iterations, " << n_end_steps
+                << " end-of-step calls" << std::endl;
     ifem_tests::check("one evaluation per coupling iteration",
                       n_evaluations == iterations && iterations > 4);
     ifem_tests::check("one end_time_step per step", n_end_steps == 4);
@@ -238,8 +239,9 @@ subsection Interactions
                                   {"Time stepping/End time", "0.06"},
                                   {"Output/Restart", "true"}});
     }
-    std::cout << "restart: restored " << restored_steps << " steps, "
-              << n_end_steps << " end-of-step calls in all" << std::endl;
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      std::cout << "restart: restored " << restored_steps << " steps, "
+                << n_end_steps << " end-of-step calls in all" << std::endl;
     ifem_tests::check("the term's state restored", restored_steps == 4);
     ifem_tests::check("two more steps", n_end_steps == 6);
   }

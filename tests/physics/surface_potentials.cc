@@ -266,10 +266,10 @@ namespace
                const double                         g,
                const double                         rc)
   {
-    auto A = make_block<3>("6, 6, 1 : -0.15, -0.15, -1.6 : 0.15, 0.15, 0 : "
+    auto A = make_block<3>("6, 6, 1 : -0.15, -0.15, -1.3 : 0.15, 0.15, 0 : "
                            "false",
                            2);
-    auto B = make_block<3>("72, 72, 1 : -1.8, -1.8, 0 : 1.8, 1.8, 1.6 : "
+    auto B = make_block<3>("56, 56, 1 : -1.4, -1.4, 0 : 1.4, 1.4, 1.3 : "
                            "false",
                            2);
     Vector<double> d(B->displacement().size());
@@ -432,7 +432,9 @@ namespace
       "unknown term name",
       refused("subsection Interactions\n set Terms = morse, moorse\nend\n",
               "Interactions/Terms: 'moorse' is not a known force term "
-              "(known: lennard-jones, morse, spring"));
+              "(known: ")
+        && refused("subsection Interactions\n set Terms = moorse\nend\n",
+                   "lennard-jones, morse, spring"));
     ifem_tests::check("an entry of a term not listed",
                       refused(morse("end\nsubsection spring\n set "
                                     "Stiffness = 1"),
@@ -499,12 +501,12 @@ main(int argc, char **argv)
   test_flat_3d(
     "lennard-jones",
     " set Pairs = A:B\n set Well depth = 1\n set Length = 0.2\n set "
-    "Cut-off radius = 1.5",
+    "Cut-off radius = 1.2",
     [](const double r) {
       const double s6 = std::pow(0.2 / r, 6);
       return -24. * (2. * s6 * s6 - s6) / r;
     },
     g,
-    1.5);
+    1.2);
   return ifem_tests::exit_code();
 }
