@@ -1,5 +1,5 @@
 // The random stress of fluctuating hydrodynamics: its entries and its
-// per-cell, per-step samples.
+// per-quadrature-point, per-step samples.
 #include <ifem/base/exceptions.h>
 #include <ifem/fluid/brownian_stress.h>
 
@@ -87,13 +87,14 @@ namespace ifem
     }
 
     template <int dim>
-    SymmetricTensor<2, dim>
-    brownian_stress(const BrownianParameters &parameters,
-                    const double              viscosity,
-                    const double              volume,
-                    const double              dt,
-                    const unsigned int        step,
-                    const CellId             &cell)
+    void
+    brownian_stresses(const BrownianParameters             &parameters,
+                      const double                          viscosity,
+                      const std::vector<double>            &volumes,
+                      const double                          dt,
+                      const unsigned int                    step,
+                      const CellId                         &cell,
+                      std::vector<SymmetricTensor<2, dim>> &stresses)
     {
       const CellId::binary_type id = cell.to_binary<dim>();
       std::seed_seq   sequence{static_cast<std::uint32_t>(parameters.seed),
@@ -104,22 +105,25 @@ namespace ifem
                              static_cast<std::uint32_t>(id[2]),
                              static_cast<std::uint32_t>(id[3])};
       std::mt19937_64 generator(sequence);
-      const double    amplitude
-        = std::sqrt(2. * parameters.boltzmann_constant * parameters.temperature
-                    * viscosity / (volume * dt));
-      return amplitude * standard_random_stress<dim>(generator);
+      const double    kt_mu = 2. * parameters.boltzmann_constant
+                           * parameters.temperature * viscosity / dt;
+      stresses.resize(volumes.size());
+      for (unsigned int q = 0; q < volumes.size(); ++q)
+        stresses[q] = std::sqrt(kt_mu / volumes[q])
+                      * standard_random_stress<dim>(generator);
     }
 
 #define IFEM_INSTANTIATE(dim)                                   \
   template SymmetricTensor<2, dim> standard_random_stress<dim>( \
     std::mt19937_64 &);                                         \
-  template SymmetricTensor<2, dim> brownian_stress<dim>(        \
+  template void brownian_stresses<dim>(                         \
     const BrownianParameters &,                                 \
     double,                                                     \
-    double,                                                     \
+    const std::vector<double> &,                                \
     double,                                                     \
     unsigned int,                                               \
-    const CellId &);
+    const CellId &,                                             \
+    std::vector<SymmetricTensor<2, dim>> &);
 
     IFEM_INSTANTIATE(2)
     IFEM_INSTANTIATE(3)

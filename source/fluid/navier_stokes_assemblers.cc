@@ -168,6 +168,9 @@ namespace ifem
         std::vector<Tensor<1, dim>> grad_p;
         std::vector<Vector<double>> force_values;
         std::vector<Tensor<1, dim>> density_values;
+        // the random stress (`Brownian motion`) and its dV_q = JxW
+        std::vector<double>                  brownian_volumes;
+        std::vector<SymmetricTensor<2, dim>> brownian_stresses;
 
         // the shape functions at one quadrature point
         std::vector<Tensor<1, dim>> phi_u;
@@ -545,10 +548,11 @@ namespace ifem
               }
       }
 
-      /** The random stress S of the cell in @p s in time step @p step
-          (doc/brownian.md): its term (S, grad v) of the residual, into
-          @p cell_rhs as -R. S is constant on the cell, so its divergence,
-          and with it its part of r_M, vanishes. */
+      /** The random stresses S_q of the cell in @p s in time step @p step,
+          one per quadrature point (doc/brownian.md): their term (S, grad v)
+          of the residual, into @p cell_rhs as -R. S is white in space, a
+          distribution whose divergence has no pointwise value, so it has no
+          part in the strong residual r_M of SUPG/PSPG. */
       template <int dim>
       void
       assemble_brownian_stress(
@@ -560,20 +564,24 @@ namespace ifem
         CellScratch<dim>                                     &s,
         Vector<double>                                       &cell_rhs)
       {
-        double volume = 0;
+        s.brownian_volumes.resize(s.n_q);
         for (unsigned int q = 0; q < s.n_q; ++q)
-          volume += s.fe_values.JxW(q);
-        const Tensor<2, dim> stress(brownian_stress<dim>(parameters,
-                                                         coef.mu,
-                                                         volume,
-                                                         dt,
-                                                         step,
-                                                         cell->id()));
-        const auto          &v = s.fe_values[s.velocities];
+          s.brownian_volumes[q] = s.fe_values.JxW(q);
+        brownian_stresses<dim>(parameters,
+                               coef.mu,
+                               s.brownian_volumes,
+                               dt,
+                               step,
+                               cell->id(),
+                               s.brownian_stresses);
+        const auto &v = s.fe_values[s.velocities];
         for (unsigned int q = 0; q < s.n_q; ++q)
-          for (unsigned int i = 0; i < s.dofs_per_cell; ++i)
-            cell_rhs(i)
-              -= scalar_product(stress, v.gradient(i, q)) * s.fe_values.JxW(q);
+          {
+            const Tensor<2, dim> stress(s.brownian_stresses[q]);
+            for (unsigned int i = 0; i < s.dofs_per_cell; ++i)
+              cell_rhs(i) -= scalar_product(stress, v.gradient(i, q))
+                             * s.fe_values.JxW(q);
+          }
       }
     } // namespace
 

@@ -1,13 +1,15 @@
 // The random stress of fluctuating hydrodynamics (`Brownian motion`,
 // doc/brownian.md).
-//   statistics: the stress of every cell of a 2d (64 x 64) and a 3d (16^3)
-//     mesh over 40 (2d) and 30 (3d) steps, scaled by sqrt(2 k_B T mu /
-//     (dV dt)): each sample covariance <A_ij A_kl> equals d_ik d_jl +
-//     d_il d_jk - (2/d) d_ij d_kl within 4 of its standard errors (the
-//     standard error of a diagonal entry is 0.3 % to 0.5 % of it: a factor
-//     2 or a trace left in fails by hundreds of them), the mean is zero
-//     within 4 standard errors, the trace is zero and the same (seed, step,
-//     cell) gives the same stress while another step or seed does not.
+//   statistics: the stress at every Gauss point of every cell of a 2d
+//     (32 x 32, mapped) and a 3d (8^3) mesh over 40 (2d) and 30 (3d) steps,
+//     scaled by sqrt(2 k_B T mu / (dV_q dt)), dV_q = JxW: each sample
+//     covariance <A_ij A_kl> equals d_ik d_jl + d_il d_jk - (2/d) d_ij d_kl
+//     within 4 of its standard errors (the standard error of a diagonal
+//     entry is 0.3 % to 0.5 % of it: a factor 2, a trace left in or the
+//     cell's volume for dV_q fails by hundreds of them), two Gauss points
+//     of a cell are uncorrelated and the mean is zero (4 standard errors),
+//     the trace is zero and the same (seed, step, cell) gives the same
+//     stresses while another step or seed does not.
 //   run: a Taylor-Green vortex in a periodic box (2d, 16 x 16, BDF1) with
 //     the random stress, 6 steps: its kinetic energy per step is the
 //     stored output (1 and 2 ranks, 1e-10);
@@ -23,8 +25,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 
+#include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
 #include <cmath>
@@ -50,68 +54,64 @@ namespace
            - 2. / dim * (i == j && k == l);
   }
 
+  /** Accumulates the sample moments of the scaled stresses. */
+  template <int dim>
+  struct Moments
+  {
+    static constexpr unsigned int n
+      = SymmetricTensor<2, dim>::n_independent_components;
+    std::vector<double> sum   = std::vector<double>(n * n, 0.);
+    std::vector<double> sum2  = std::vector<double>(n * n, 0.);
+    std::vector<double> mean  = std::vector<double>(n, 0.);
+    std::vector<double> mean2 = std::vector<double>(n, 0.);
+    // <A^0_00 A^1_00> of the first two Gauss points of a cell
+    double        cross = 0, cross2 = 0;
+    double        max_trace = 0;
+    unsigned long samples = 0, cells = 0;
+
+    void
+    add(const SymmetricTensor<2, dim> &s)
+    {
+      max_trace = std::max(max_trace, std::abs(trace(s)));
+      for (unsigned int a = 0; a < n; ++a)
+        {
+          const double x = s[s.unrolled_to_component_indices(a)];
+          mean[a] += x;
+          mean2[a] += x * x;
+          for (unsigned int b = 0; b < n; ++b)
+            {
+              const double y = s[s.unrolled_to_component_indices(b)];
+              sum[a * n + b] += x * y;
+              sum2[a * n + b] += x * y * x * y;
+            }
+        }
+      ++samples;
+    }
+  };
+
   template <int dim>
   void
-  statistics(const unsigned int refinements, const unsigned int n_steps)
+  check_moments(const Moments<dim> &mo)
   {
-    Triangulation<dim> tria;
-    GridGenerator::hyper_cube(tria, 0., 2.);
-    tria.refine_global(refinements);
-    BrownianParameters p;
-    p.temperature        = 300.;
-    p.boltzmann_constant = 1.380649e-2;
-    p.seed               = 12345678901ull;
-    const double mu = 1e-3, dt = 0.01;
-
-    constexpr unsigned int n
-      = SymmetricTensor<2, dim>::n_independent_components;
-    std::vector<double> sum(n * n, 0.), sum2(n * n, 0.), mean(n, 0.);
-    std::vector<double> mean2(n, 0.);
-    double              max_trace = 0;
-    unsigned long       samples   = 0;
-    for (unsigned int step = 1; step <= n_steps; ++step)
-      for (const auto &cell : tria.active_cell_iterators())
-        {
-          const double volume = cell->measure();
-          const double scale  = std::sqrt(2. * p.boltzmann_constant
-                                         * p.temperature * mu / (volume * dt));
-          const SymmetricTensor<2, dim> s
-            = brownian_stress<dim>(p, mu, volume, dt, step, cell->id()) / scale;
-          max_trace = std::max(max_trace, std::abs(trace(s)));
-          for (unsigned int a = 0; a < n; ++a)
-            {
-              const auto   ia = s.unrolled_to_component_indices(a);
-              const double x  = s[ia];
-              mean[a] += x;
-              mean2[a] += x * x;
-              for (unsigned int b = 0; b < n; ++b)
-                {
-                  const double y = s[s.unrolled_to_component_indices(b)];
-                  sum[a * n + b] += x * y;
-                  sum2[a * n + b] += x * y * x * y;
-                }
-            }
-          ++samples;
-        }
-    const double m     = samples;
-    double       worst = 0; // in standard errors
+    constexpr unsigned int n     = Moments<dim>::n;
+    const double           m     = mo.samples;
+    double                 worst = 0; // in standard errors
     for (unsigned int a = 0; a < n; ++a)
       {
         const auto ia
           = SymmetricTensor<2, dim>::unrolled_to_component_indices(a);
-        const double mu_a    = mean[a] / m;
-        const double se_mean = std::sqrt((mean2[a] / m - mu_a * mu_a) / m);
+        const double mu_a    = mo.mean[a] / m;
+        const double se_mean = std::sqrt((mo.mean2[a] / m - mu_a * mu_a) / m);
         worst                = std::max(worst, std::abs(mu_a) / se_mean);
         for (unsigned int b = 0; b < n; ++b)
           {
             const auto ib
               = SymmetricTensor<2, dim>::unrolled_to_component_indices(b);
-            const double c  = sum[a * n + b] / m;
-            const double se = std::sqrt((sum2[a * n + b] / m - c * c) / m);
+            const double c  = mo.sum[a * n + b] / m;
+            const double se = std::sqrt((mo.sum2[a * n + b] / m - c * c) / m);
             const double e
               = expected_covariance<dim>(ia[0], ia[1], ib[0], ib[1]);
-            const double z = std::abs(c - e) / se;
-            worst          = std::max(worst, z);
+            worst = std::max(worst, std::abs(c - e) / se);
             ifem_tests::check_close(std::to_string(dim) + "d <A_"
                                       + std::to_string(ia[0])
                                       + std::to_string(ia[1]) + " A_"
@@ -121,31 +121,102 @@ namespace
                                     e,
                                     4. * se);
             if (a == 0 && b == 0)
-              std::cout << dim << "d: " << samples
+              std::cout << dim << "d: " << mo.samples
                         << " samples, <A_00 A_00> = " << std::setprecision(4)
                         << c << " against " << e << " (standard error "
                         << se / e * 100 << " %)" << std::endl;
           }
       }
+    const double c  = mo.cross / mo.cells;
+    const double se = std::sqrt((mo.cross2 / mo.cells - c * c) / mo.cells);
+    worst           = std::max(worst, std::abs(c) / se);
+    ifem_tests::check_close(std::to_string(dim)
+                              + "d <A_00 A_00> of two Gauss points",
+                            c,
+                            0.,
+                            4. * se);
     std::cout << dim << "d: the largest deviation of a covariance or a mean "
               << (worst < 4 ? "is below 4" : "EXCEEDS 4") << " standard errors"
               << std::endl;
-    ifem_tests::check_close("trace", max_trace, 0., 1e-12);
+    ifem_tests::check_close("trace", mo.max_trace, 0., 1e-12);
+  }
 
-    const auto   cell = tria.begin_active();
-    const double v    = cell->measure();
-    const auto   s1   = brownian_stress<dim>(p, mu, v, dt, 3, cell->id());
-    ifem_tests::check(
-      "same seed, step and cell: the same stress",
-      (s1 - brownian_stress<dim>(p, mu, v, dt, 3, cell->id())).norm() == 0.);
-    ifem_tests::check(
-      "another step: another stress",
-      (s1 - brownian_stress<dim>(p, mu, v, dt, 4, cell->id())).norm() > 0.);
+  template <int dim>
+  void
+  statistics(const unsigned int refinements, const unsigned int n_steps)
+  {
+    Triangulation<dim> tria;
+    GridGenerator::hyper_cube(tria, 0., 2.);
+    tria.refine_global(refinements);
+    // unequal cells and Gauss points: dV_q differs from point to point
+    GridTools::transform(
+      [](const Point<dim> &x) {
+        Point<dim> y = x;
+        y[0] += 0.2 * x[0] * x[1];
+        return y;
+      },
+      tria);
+    FE_Q<dim>          fe(1);
+    FEValues<dim>      fe_values(fe, QGauss<dim>(2), update_JxW_values);
+    BrownianParameters p;
+    p.temperature        = 300.;
+    p.boltzmann_constant = 1.380649e-2;
+    p.seed               = 12345678901ull;
+    const double mu = 1e-3, dt = 0.01;
+    const double kt_mu = 2. * p.boltzmann_constant * p.temperature * mu / dt;
+
+    Moments<dim>                         moments;
+    std::vector<double>                  volumes(fe_values.n_quadrature_points);
+    std::vector<SymmetricTensor<2, dim>> stresses;
+    for (unsigned int step = 1; step <= n_steps; ++step)
+      for (const auto &cell : tria.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          for (unsigned int q = 0; q < volumes.size(); ++q)
+            volumes[q] = fe_values.JxW(q);
+          brownian_stresses<dim>(p,
+                                 mu,
+                                 volumes,
+                                 dt,
+                                 step,
+                                 cell->id(),
+                                 stresses);
+          for (unsigned int q = 0; q < volumes.size(); ++q)
+            {
+              stresses[q] /= std::sqrt(kt_mu / volumes[q]);
+              moments.add(stresses[q]);
+            }
+          const double x = stresses[0][0][0] * stresses[1][0][0];
+          moments.cross += x;
+          moments.cross2 += x * x;
+          ++moments.cells;
+        }
+    check_moments(moments);
+
+    const auto cell = tria.begin_active();
+    fe_values.reinit(cell);
+    for (unsigned int q = 0; q < volumes.size(); ++q)
+      volumes[q] = fe_values.JxW(q);
+    const auto draw = [&](const BrownianParameters &b, const unsigned int n) {
+      std::vector<SymmetricTensor<2, dim>> s;
+      brownian_stresses<dim>(b, mu, volumes, dt, n, cell->id(), s);
+      return s;
+    };
+    const auto difference
+      = [&](const BrownianParameters &b, const unsigned int n) {
+          const auto s1 = draw(p, 3), s2 = draw(b, n);
+          double     d = 0;
+          for (unsigned int q = 0; q < s1.size(); ++q)
+            d += (s1[q] - s2[q]).norm();
+          return d;
+        };
+    ifem_tests::check("same seed, step and cell: the same stresses",
+                      difference(p, 3) == 0.);
+    ifem_tests::check("another step: other stresses", difference(p, 4) > 0.);
     BrownianParameters q = p;
     q.seed += 1ull << 32;
-    ifem_tests::check(
-      "another seed (high word): another stress",
-      (s1 - brownian_stress<dim>(q, mu, v, dt, 3, cell->id())).norm() > 0.);
+    ifem_tests::check("another seed (high word): other stresses",
+                      difference(q, 3) > 0.);
   }
 
   NavierStokesParameters
@@ -348,8 +419,8 @@ main(int argc, char **argv)
   const std::string                mode = argc > 1 ? argv[1] : "statistics";
   if (mode == "statistics")
     {
-      statistics<2>(6, 40);
-      statistics<3>(4, 30);
+      statistics<2>(5, 40);
+      statistics<3>(3, 30);
     }
   else if (mode == "run")
     {

@@ -2,8 +2,9 @@
  * @file
  * The random stress of fluctuating hydrodynamics (Landau-Lifshitz, as
  * Sharma and Patankar use it for the Brownian motion of immersed rigid
- * particles): a symmetric traceless stress S, constant on each cell and in
- * each time step, added to the fluid's stress (doc/brownian.md).
+ * particles): a symmetric traceless stress S, independent at every
+ * quadrature point and in every time step, added to the fluid's stress
+ * (doc/brownian.md).
  */
 #ifndef ifem_fluid_brownian_stress_h
 #define ifem_fluid_brownian_stress_h
@@ -15,6 +16,7 @@
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace ifem
 {
@@ -66,20 +68,25 @@ namespace ifem
     standard_random_stress(std::mt19937_64 &generator);
 
     /**
-     * The random stress of the cell @p cell in time step @p step: the
-     * standard_random_stress() times sqrt(2 k_B T mu / (volume dt)), from a
-     * std::mt19937_64 seeded (std::seed_seq) with the `Seed`, @p step and
-     * @p cell, so that it is the same on any number of ranks, in every
-     * Newton iteration and re-solve of the step, and after a restart.
+     * The random stresses of the cell @p cell in time step @p step, one per
+     * quadrature point q: the standard_random_stress() times sqrt(2 k_B T
+     * mu / (dV_q dt)) with dV_q = @p volumes[q], the quadrature weight times
+     * |J| (doc/brownian.md: so that the noise's covariance is the assembled
+     * viscous matrix, hourglass modes included). They come from one
+     * std::mt19937_64 per cell, seeded (std::seed_seq) with the `Seed`,
+     * @p step and @p cell, so that they are the same on any number of
+     * ranks, in every Newton iteration and re-solve of the step, and after a
+     * restart. @p stresses is resized to volumes.size().
      */
     template <int dim>
-    SymmetricTensor<2, dim>
-    brownian_stress(const BrownianParameters &parameters,
-                    const double              viscosity,
-                    const double              volume,
-                    const double              dt,
-                    const unsigned int        step,
-                    const CellId             &cell);
+    void
+    brownian_stresses(const BrownianParameters             &parameters,
+                      const double                          viscosity,
+                      const std::vector<double>            &volumes,
+                      const double                          dt,
+                      const unsigned int                    step,
+                      const CellId                         &cell,
+                      std::vector<SymmetricTensor<2, dim>> &stresses);
   } // namespace fluid
 } // namespace ifem
 
