@@ -100,13 +100,17 @@ namespace ifem
      * P^-1 r = (A^-1 (r_u - B z_p), z_p), z_p = S^-1 r_p. A^-1 is one ML
      * AMG V-cycle on the velocity block (constant modes per component).
      * The Schur complement S = C - B' A^-1 B is approximated after Cahouet
-     * and Chabard: with A ~ a M + mu K, a = rho a_0/dt, S^-1 ~ a L_p^-1 +
+     * and Chabard: with A ~ a M + mu K, a = rho a_0/dt, S^-1 ~ a L_w^-1 +
      * mu M_p^-1, where the viscosity is mu + rho tau_LSIC (grad-div
      * stabilization acts on div u as a viscosity does) in a weighted
-     * pressure mass M_w, applied by its diagonal, and L_p (with a small
-     * mass, as the outflow leaves L_p singular) by an AMG V-cycle. The
-     * PSPG block C is left out: it is a Laplacian with tau/rho <= dt/(2
-     * rho) and <= h^2/(4 mu), which changes S by a bounded factor.
+     * pressure mass M_w, lumped (row sums; the diagonal of the consistent
+     * Q1 mass, (2/3)^dim of them, would overweight mu M_w^-1 against the
+     * transient part: 1.51 against 1.24 growth per refinement in the BDF2
+     * cavity of tests/fluid/block_preconditioner.cc), and L_w by an AMG
+     * V-cycle. L_w is the pressure Laplacian weighted by 1 + a tau/rho
+     * (plus a small mass, as an outflow leaves it singular): the PSPG block
+     * C = (tau/rho grad p, grad q) adds to B' (aM)^-1 B ~ L_p / a, so that
+     * S ~ (1/a + tau/rho) L_p where the time term dominates.
      */
     template <int dim>
     class BlockSchurPreconditioner
@@ -114,14 +118,16 @@ namespace ifem
     public:
       /** Builds the blocks from @p jacobian (kept by reference) and the
           pressure operators at @p state (ghosted); @p transient_coefficient
-          is a = rho a_0/dt (0: steady). */
+          is a = rho a_0/dt (0: steady), @p tau_dt the dt of tau_PSPG (0:
+          without its time term). */
       BlockSchurPreconditioner(const TrilinosWrappers::SparseMatrix &jacobian,
                                const DoFHandler<dim>                &dofs,
                                const Mapping<dim>                   &mapping,
                                const AffineConstraints<double>     &constraints,
                                const TrilinosWrappers::MPI::Vector &state,
                                const NavierStokesParameters        &params,
-                               const double transient_coefficient);
+                               const double transient_coefficient,
+                               const double tau_dt);
 
       void
       vmult(TrilinosWrappers::MPI::Vector       &dst,
@@ -139,6 +145,7 @@ namespace ifem
 
       const TrilinosWrappers::SparseMatrix &jacobian;
       const double                          transient;
+      const double                          tau_dt;
       types::global_dof_index               n_velocity       = 0;
       std::size_t                           n_owned_velocity = 0;
       TrilinosWrappers::SparseMatrix        velocity_block;
@@ -159,9 +166,11 @@ namespace ifem
       const AffineConstraints<double>      &constraints,
       const TrilinosWrappers::MPI::Vector  &state,
       const NavierStokesParameters         &params,
-      const double                          transient_coefficient)
+      const double                          transient_coefficient,
+      const double                          tau_dt)
         : jacobian(jacobian)
         , transient(transient_coefficient)
+        , tau_dt(tau_dt)
     {
       const MPI_Comm            comm  = dofs.get_communicator();
       const IndexSet           &owned = dofs.locally_owned_dofs();
@@ -311,7 +320,15 @@ namespace ifem
                                            * tau_lsic(u[q].norm(), h, nu)
                                        : 0.;
                 const double w     = fe_values.JxW(q);
-                const double wm    = w / (params.viscosity + gamma);
+                const double tau   = params.pspg
+                                       ? tau_supg(u[q].norm(),
+                                                h,
+                                                nu,
+                                                tau_dt,
+                                                params.tau_viscous_constant)
+                                       : 0.;
+                const double wl = w * (1. + transient * tau / params.density);
+                const double wm = w / (params.viscosity + gamma);
                 for (unsigned int i = 0; i < n; ++i)
                   {
                     if (fe.system_to_component_index(i).first != dim)
@@ -325,10 +342,11 @@ namespace ifem
                           continue;
                         const double phi_j = fe_values[pressure].value(j, q);
                         cell_laplace(i, j)
-                          += grad_i * fe_values[pressure].gradient(j, q) * w
+                          += grad_i * fe_values[pressure].gradient(j, q) * wl
                              + regularization * phi_i * phi_j * w;
-                        cell_mass(i, j) += phi_i * phi_j * wm;
                       }
+                    // lumped: the pressure shape functions sum to 1
+                    cell_mass(i, i) += phi_i * wm;
                   }
               }
             cell->get_dof_indices(indices);
@@ -428,7 +446,8 @@ namespace ifem
                   zero_constraints,
                   solution,
                   params,
-                  a);
+                  a,
+                  bdf_dt > 0. && params.tau_time_term ? bdf_dt : 0.);
             }
           SolverFGMRES<TrilinosWrappers::MPI::Vector> fgmres(
             control,

@@ -115,7 +115,7 @@ ifem_add_test(NAME fluid_resolve SOURCE resolve.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_block_preconditioner SOURCE block_preconditioner.cc COMPONENTS base fluid ARGS solution)
 ifem_add_test(NAME fluid_block_preconditioner SOURCE block_preconditioner.cc COMPONENTS base fluid MPI 2 ARGS solution)
 ifem_add_test(NAME fluid_block_preconditioner_iterations SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations steady)
-ifem_add_test(NAME fluid_block_preconditioner_iterations_bdf2 SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations bdf2 LABELS benchmark)
+ifem_add_test(NAME fluid_block_preconditioner_iterations_bdf2 SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations bdf2)
 # The random stress of `Brownian motion` (doc/brownian.md): its covariance
 # against the fluctuation-dissipation closed form (4 standard errors); a
 # periodic box on 1 and 2 ranks against one stored output, restart, and

@@ -9,9 +9,11 @@
 // the two are compared at the mesh vertices, every component.
 //
 // Arguments `iterations steady` and `iterations bdf2`: the FGMRES
-// iterations per Newton step grow by at most 1.3x from 32 x 32 to 64 x 64
-// (steady; three BDF2 steps with dt = 0.01 from rest), the target of a
-// preconditioner that is robust in h.
+// iterations per Newton step grow by at most 1.3x per refinement from
+// 32 x 32 to 64 x 64 to 128 x 128 (steady; three BDF2 steps with dt = 0.01
+// from rest), the target of a preconditioner that is robust in h; with
+// `bdf2` also: on 64 x 64, dt = 0.001, 0.01 and 0.1 change them by at most
+// 2x (robust in dt).
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "../tests.h"
 #include "common.h"
@@ -58,7 +61,8 @@ namespace
   cavity(const unsigned int refinements,
          const bool         hanging_nodes,
          const bool         transient,
-         const LS           solver)
+         const LS           solver,
+         const double       dt = 0.01)
   {
     NavierStokesParameters params;
     params.density   = 1.;
@@ -66,8 +70,8 @@ namespace
     if (transient)
       {
         params.time.scheme   = ifem::TimeStepping::Scheme::bdf2;
-        params.time.dt       = 0.01;
-        params.time.end_time = 1.;
+        params.time.dt       = dt;
+        params.time.end_time = 1000. * dt;
       }
     else
       params.time.scheme = ifem::TimeStepping::Scheme::steady;
@@ -142,9 +146,11 @@ namespace
   /** FGMRES iterations per Newton step (over three steps in time). */
   double
   iterations_per_newton_step(const unsigned int refinements,
-                             const bool         transient)
+                             const bool         transient,
+                             const double       dt = 0.01)
   {
-    NavierStokes<2> ns(comm, cavity(refinements, false, transient, LS::gmres));
+    NavierStokes<2> ns(comm,
+                       cavity(refinements, false, transient, LS::gmres, dt));
     ns.make_mesh();
     ns.setup();
     unsigned int newton = 0, linear = 0;
@@ -156,9 +162,10 @@ namespace
       }
     const double per_step = double(linear) / newton;
     if (root())
-      std::cout << "  " << ns.get_dof_handler().n_dofs() << " DoFs: Newton "
-                << newton << ", FGMRES " << linear << ", per Newton step "
-                << per_step << std::endl;
+      std::cout << "  " << ns.get_dof_handler().n_dofs() << " DoFs"
+                << (transient ? ", dt = " + std::to_string(dt) : "")
+                << ": Newton " << newton << ", FGMRES " << linear
+                << ", per Newton step " << per_step << std::endl;
     return per_step;
   }
 
@@ -168,12 +175,32 @@ namespace
     const std::string what = transient ? "BDF2, dt = 0.01" : "steady";
     if (root())
       std::cout << what << ":" << std::endl;
-    const double coarse = iterations_per_newton_step(5, transient);
-    const double fine   = iterations_per_newton_step(6, transient);
+    std::vector<double> per_step;
+    for (const unsigned int refinements : {5u, 6u, 7u})
+      per_step.push_back(iterations_per_newton_step(refinements, transient));
+    for (unsigned int k = 1; k < per_step.size(); ++k)
+      {
+        const double growth = per_step[k] / per_step[k - 1];
+        if (root())
+          std::cout << "  growth at refinement " << k + 5 << ": " << growth
+                    << std::endl;
+        ifem_tests::check(what + ": iterations grow by at most 1.3x",
+                          growth <= 1.3);
+      }
+    if (!transient)
+      return;
+    std::vector<double> over_dt;
+    for (const double dt : {0.001, 0.1})
+      over_dt.push_back(iterations_per_newton_step(6, true, dt));
+    over_dt.push_back(per_step[1]);
+    const auto [low, high]
+      = std::minmax_element(over_dt.begin(), over_dt.end());
     if (root())
-      std::cout << "  growth per refinement " << fine / coarse << std::endl;
-    ifem_tests::check(what + ": iterations grow by at most 1.3x",
-                      fine <= 1.3 * coarse);
+      std::cout << "  dt = 0.001 ... 0.1 on 64 x 64: max / min = "
+                << *high / *low << std::endl;
+    ifem_tests::check("BDF2: dt = 0.001 ... 0.1 change the iterations by at "
+                      "most 2x",
+                      *high <= 2. * *low);
   }
 } // namespace
 
