@@ -21,6 +21,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace ifem
 {
@@ -91,6 +93,31 @@ namespace ifem
             ++k;
           }
         block.compress(VectorOperation::insert);
+      }
+
+      /**
+       * The SolverFailure of a Krylov solve that did not reach its tolerance:
+       * the Newton step is not taken, and the message holds the residual
+       * history (every tenth iteration and the last) so that a stall, a
+       * slow decrease and a breakdown can be told apart.
+       */
+      [[noreturn]] void
+      throw_linear_failure(const std::string   &method,
+                           const SolverControl &control)
+      {
+        std::ostringstream os;
+        os << "Linear solver: " << method << " did not reach the tolerance "
+           << control.tolerance() << " in " << control.last_step()
+           << " iterations (Linear solver/Max iterations = "
+           << control.max_steps() << "; the residual was "
+           << control.last_value() << "). Residual history:";
+        const std::vector<double> &history = control.get_history_data();
+        for (std::size_t k = 0; k < history.size(); ++k)
+          if (k % 10 == 0 || k + 1 == history.size())
+            os << " " << k << ": " << history[k];
+        os << ". Try a stronger Linear solver/Preconditioner, more Max "
+              "iterations or a smaller time step.";
+        throw SolverFailure(os.str());
       }
     } // namespace
 
@@ -430,6 +457,7 @@ namespace ifem
       SolverControl control(params.linear_max_iterations,
                             std::max(params.linear_tolerance * rhs.l2_norm(),
                                      1e-15));
+      control.enable_history_data();
       if (params.preconditioner
           == NavierStokesParameters::Preconditioner::block)
         {
@@ -459,8 +487,8 @@ namespace ifem
             }
           catch (const SolverControl::NoConvergence &)
             {
-              pcout << "    (FGMRES did not reach its tolerance in "
-                    << control.last_step() << " iterations)" << std::endl;
+              throw_linear_failure("FGMRES with the block preconditioner",
+                                   control);
             }
           return control.last_step();
         }
@@ -506,10 +534,11 @@ namespace ifem
         }
       catch (const SolverControl::NoConvergence &)
         {
-          // An inexact Newton step is still a descent direction most of
-          // the time; the line search and the Newton test decide.
-          pcout << "    (GMRES did not reach its tolerance in "
-                << control.last_step() << " iterations)" << std::endl;
+          throw_linear_failure(
+            params.preconditioner == NavierStokesParameters::Preconditioner::amg
+              ? "GMRES with AMG"
+              : "GMRES with ILU",
+            control);
         }
       return control.last_step();
     }

@@ -27,6 +27,11 @@ ifem_add_prm_test(NAME fluid_cavity_coarse.mpirun2 PRM ${CMAKE_SOURCE_DIR}/prm/c
   ARGS --set "Mesh/Global refinements=5" --set "Linear solver/Tolerance=1e-12"
   RESULT output-cavity/vertical_centerline.csv
   EXPECTED ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cavity_coarse.csv NUMDIFF_REL 1e-14 NUMDIFF_ABS 1e-8)
+# A Krylov solve that does not reach its tolerance stops the step with its
+# residual history; it is never taken as a Newton step.
+ifem_add_prm_test(NAME fluid_linear_solver_failure PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Mesh/Global refinements=4" --set "Linear solver/Max iterations=3"
+  EXPECT_FAILURE "Linear solver: GMRES with .* did not reach the tolerance .* in 3 iterations .*Residual history: 0: .* 3: ")
 # Bad input stops before any work, naming the entry.
 ifem_add_prm_test(NAME fluid_bad_viscosity PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
   ARGS --set "Physical properties/Viscosity=-1"

@@ -31,6 +31,7 @@ using namespace dealii;
 namespace
 {
   const double dt = 0.01, kT = 1e-8, radius = 0.15;
+  double       viscosity = 0.1;
 
   std::string
   scene_text(const std::string &output,
@@ -45,7 +46,8 @@ set Problem type = fsi
 set Dimension = 2
 subsection Physical properties
   set Density = 1
-  set Viscosity = 0.1
+  set Viscosity = )"
+      << viscosity << R"(
 end
 subsection Brownian motion
   set Temperature = )"
@@ -195,6 +197,8 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int               n = argc > 1 ? std::stoi(argv[1]) : 2000;
   const double tolerance             = argc > 2 ? std::stod(argv[2]) : 0.05;
+  if (argc > 3)
+    viscosity = std::stod(argv[3]);
   equipartition(n, tolerance);
   return ifem_tests::exit_code();
 }
