@@ -372,10 +372,10 @@ ifem_add_prm_test(NAME fsi_copies_monitor_points PRM ${_copies}
   EXPECT_FAILURE "disc/Solid/Monitor points: a solid with copies has none")
 # Equipartition of a rigid disc under the random stress of `Brownian
 # motion` (doc/brownian.md): <m_p V^2> = k_B T m_p (1/m_S - 1/M_box), m_S
-# the disc's impulse mass measured by one step; 5 % (benchmark; 20000
-# steps, about an hour on the idle machine).
+# the disc's impulse mass measured by one step; 5 % (benchmark; 6000
+# steps, about 20 minutes on the idle machine).
 ifem_add_test(NAME fsi_brownian_equipartition SOURCE brownian.cc COMPONENTS fsi
-  PROGRAM fsi_brownian ARGS 20000 0.05 LABELS benchmark TIMEOUT 7200)
+  PROGRAM fsi_brownian ARGS 6000 0.05 LABELS benchmark TIMEOUT 7200)
 # The effective viscosity of a shear cell (Monitors/Effective viscosity
 # walls, Eq. 23; doc/fsi_scenes.md, "Suspension viscosity"): without
 # suspended matter it is mu to 1e-6 (2d on the scene's mesh, 3d with a skew

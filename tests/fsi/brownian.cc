@@ -1,8 +1,10 @@
-// Equipartition of a rigid disc in fluctuating hydrodynamics (`Brownian
+// Equipartition of a rigid disc (sphere with `3d`: 16^3, the same radius)
+// in fluctuating hydrodynamics (`Brownian
 // motion`, doc/brownian.md, "Equipartition"): a neutrally buoyant rigid
 // disc (radius 0.15) in a doubly periodic unit box of fluid at rest (32 x
-// 32, BDF1, explicit coupling), k_B T = 1e-8 so that the disc moves far
-// less than a cell (the system is linear).
+// 32, BDF1, explicit coupling, rho = 1, mu = 1 so that the disc's velocity
+// decorrelates within a few steps, dt = 0.01), k_B T = 1e-8 so that the
+// disc moves far less than a cell (the system is linear).
 //   The expectation is ifem's own discrete one: BDF1 with a noise whose
 //   covariance is 2 k_B T K / dt (K the viscous matrix) has the stationary
 //   covariance k_B T (M + dt K / 2)^-1, and the random stress conserves the
@@ -11,9 +13,10 @@
 //   where m_S = J / V_1 is the disc's impulse mass of one BDF1 step of
 //   dt/2 from rest under a force impulse J on the disc (the disc's mass
 //   plus its added mass in the box, measured here by that step).
-//   equipartition N: N steps; <m_p (V_x^2 + V_y^2) / 2> against
+//   Arguments N [tolerance [mu [3d]]]: N steps; <m_p |V|^2 / dim> against
 //     k_B T m_p (1/m_S - 1/M_box) within 4 standard errors (block averages
-//     of 100 steps) and the given relative tolerance.
+//     of 100 steps) and the given relative tolerance; a third argument
+//     replaces mu.
 #include <ifem/fsi/fsi_problem.h>
 
 #include <deal.II/base/mpi.h>
@@ -31,10 +34,35 @@ using namespace dealii;
 namespace
 {
   const double dt = 0.01, kT = 1e-8, radius = 0.15;
-  double       viscosity = 0.1;
+  double       viscosity = 1.;
+
+  /** "a, a" (2d) or "a, a, a" (3d). */
+  std::string
+  repeated(const std::string &a, const unsigned int dim)
+  {
+    return dim == 2 ? a + ", " + a : a + ", " + a + ", " + a;
+  }
+
+  /** The periodic box's `Boundary conditions`: periodic in every
+      direction (3d: ifem_tests::doubly_periodic_text() plus z). */
+  std::string
+  periodic_text(const unsigned int dim)
+  {
+    std::string text = ifem_tests::doubly_periodic_text();
+    if (dim == 3)
+      text.insert(text.rfind("end"), R"(  subsection Boundary condition 2
+    set Boundary ids = 4
+    set Type = periodic
+    set Periodic boundary id = 5
+    set Periodic direction = 2
+  end
+)");
+    return text;
+  }
 
   std::string
-  scene_text(const std::string &output,
+  scene_text(const unsigned int dim,
+             const std::string &output,
              const double       time_step,
              const double       end_time,
              const double       temperature,
@@ -43,7 +71,8 @@ namespace
     std::ostringstream s;
     s << std::setprecision(17) << R"(
 set Problem type = fsi
-set Dimension = 2
+set Dimension = )"
+      << dim << R"(
 subsection Physical properties
   set Density = 1
   set Viscosity = )"
@@ -60,17 +89,18 @@ subsection Time stepping
   set Time step = )"
       << time_step << R"(
   set End time = )"
-      << end_time
-      << R"(
+      << end_time << R"(
 end
 subsection Mesh
   set Grid generator = hyper_cube
   set Grid arguments = 0 : 1 : true
-  set Global refinements = 5
+  set Global refinements = )"
+      << (dim == 2 ? 5 : 4) << R"(
 end
-)" + ifem_tests::doubly_periodic_text()
-           + R"(subsection Pressure reference
-  set Point = 0, 0
+)" << periodic_text(dim)
+      << R"(subsection Pressure reference
+  set Point = )"
+      << repeated("0", dim) << R"(
   set Value = 0
 end
 subsection Output
@@ -83,7 +113,7 @@ subsection FSI
   set Rigid solids = disc
   set Coupling scheme = explicit
   set Gravity = )"
-      << (gravity.empty() ? "0, 0" : gravity) << R"(
+      << (gravity.empty() ? repeated("0", dim) : gravity) << R"(
 end
 subsection Stabilization
   set Tau state = extrapolated
@@ -103,9 +133,10 @@ end
 subsection disc
   subsection Mesh
     set Grid generator = hyper_ball
-    set Grid arguments = 0.5, 0.5 : )"
-      << radius << R"( : false
-    set Global refinements = 3
+    set Grid arguments = )"
+      << repeated("0.5", dim) << " : " << radius << R"( : false
+    set Global refinements = )"
+      << (dim == 2 ? 3 : 2) << R"(
   end
   subsection Solid
     set Material = neo-Hookean
@@ -119,6 +150,7 @@ end
     return s.str();
   }
 
+  template <int dim>
   void
   equipartition(const unsigned int n_steps, const double tolerance)
   {
@@ -130,12 +162,14 @@ end
     const double g = 1e-3;
     {
       ParameterHandler prm;
-      ifem_tests::run_quietly<2>(prm,
-                                 scene_text("output-brownian-impulse",
-                                            dt / 2,
-                                            dt / 2,
-                                            0.,
-                                            std::to_string(g) + ", 0"));
+      ifem_tests::run_quietly<dim>(
+        prm,
+        scene_text(dim,
+                   "output-brownian-impulse",
+                   dt / 2,
+                   dt / 2,
+                   0.,
+                   std::to_string(g) + (dim == 2 ? ", 0" : ", 0, 0")));
     }
     double m_S = 0, m_p = 0;
     if (root)
@@ -150,15 +184,21 @@ end
 
     {
       ParameterHandler prm;
-      ifem_tests::run_quietly<2>(
-        prm,
-        scene_text("output-brownian-equipartition", dt, n_steps * dt, kT, ""));
+      ifem_tests::run_quietly<dim>(prm,
+                                   scene_text(dim,
+                                              "output-brownian-equipartition",
+                                              dt,
+                                              n_steps * dt,
+                                              kT,
+                                              ""));
     }
     if (!root)
       return;
     auto c
       = ifem_tests::read_csv("output-brownian-equipartition/statistics.csv");
-    const auto         &vx = c["disc_vx"], &vy = c["disc_vy"];
+    const std::vector<std::vector<double>> v
+      = {c["disc_vx"], c["disc_vy"], dim == 3 ? c["disc_vz"] : c["disc_vx"]};
+    const auto         &vx   = v[0];
     const unsigned int  skip = 100, block = 100;
     std::vector<double> blocks;
     double              sum = 0;
@@ -167,7 +207,8 @@ end
       {
         double b = 0;
         for (unsigned int j = k; j < k + block; ++j)
-          b += 0.5 * m_p * (vx[j] * vx[j] + vy[j] * vy[j]);
+          for (unsigned int d = 0; d < dim; ++d)
+            b += m_p * v[d][j] * v[d][j] / dim;
         blocks.push_back(b / block / kT);
         sum += b;
         n += block;
@@ -179,9 +220,10 @@ end
     const double se    = std::sqrt(var / (blocks.size() - 1) / blocks.size());
     const double M_box = 1.;
     const double expected = m_p * (1. / m_S - 1. / M_box);
-    std::cout << n << " steps: <m_p V^2> / k_B T = " << std::setprecision(4)
-              << mean << " +- " << se << " (standard error), expected "
-              << expected << " (k_B T m_p (1/m_S - 1/M_box)); relative "
+    std::cout << dim << "d, " << n
+              << " steps: <m_p V^2> / k_B T = " << std::setprecision(4) << mean
+              << " +- " << se << " (standard error), expected " << expected
+              << " (k_B T m_p (1/m_S - 1/M_box)); relative "
               << mean / expected - 1 << std::endl;
     ifem_tests::check_close("<m_p V^2> / k_B T", mean, expected, 4 * se);
     ifem_tests::check_close("<m_p V^2> / k_B T (relative)",
@@ -199,6 +241,9 @@ main(int argc, char **argv)
   const double tolerance             = argc > 2 ? std::stod(argv[2]) : 0.05;
   if (argc > 3)
     viscosity = std::stod(argv[3]);
-  equipartition(n, tolerance);
+  if (argc > 4 && std::string(argv[4]) == "3d")
+    equipartition<3>(n, tolerance);
+  else
+    equipartition<2>(n, tolerance);
   return ifem_tests::exit_code();
 }
