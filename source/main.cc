@@ -34,8 +34,9 @@ namespace
     for (const auto &e : ifem::ProblemRegistry::entries())
       std::cout << "  " << e.name << ": " << e.description << "\n";
     std::cout << "\nEvery run writes parameters.prm, statistics.csv and the "
-                 "field files\n(solution-NNNN.pvtu, solution.pvd) into its "
-                 "Output/Output directory.\n";
+                 "field files\n(solution-NNNN.pvtu, solution.pvd; with "
+                 "Output/Output format = hdf5\nsolution-NNNN.h5, "
+                 "solution.xdmf) into its Output/Output directory.\n";
   }
 } // namespace
 

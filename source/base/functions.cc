@@ -1,14 +1,11 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/base/functions.h>
 
-#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/function_parser.h>
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/lac/vector.h>
 
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -20,14 +17,14 @@ namespace ifem
                 const unsigned int n_components,
                 const std::string &parameter_name)
   {
-    const std::vector<std::string> parts =
-      Utilities::split_string_list(expressions, ';');
+    const std::vector<std::string> parts
+      = Utilities::split_string_list(expressions, ';');
     if (parts.size() != n_components)
-      throw InputError(parameter_name + " = '" + expressions + "': expected " +
-                       std::to_string(n_components) +
-                       " ';'-separated expressions, found " +
-                       std::to_string(parts.size()));
-    auto f = std::make_unique<FunctionParser<dim>>(n_components);
+      throw InputError(parameter_name + " = '" + expressions + "': expected "
+                       + std::to_string(n_components)
+                       + " ';'-separated expressions, found "
+                       + std::to_string(parts.size()));
+    auto              f = std::make_unique<FunctionParser<dim>>(n_components);
     const std::string vars = dim == 2 ? "x,y,t" : "x,y,z,t";
     std::map<std::string, double> constants{{"pi", numbers::PI}};
     try
@@ -46,36 +43,18 @@ namespace ifem
             d->print_info(os);
             msg = os.str();
           }
-        throw InputError(parameter_name + " = '" + expressions +
-                         "' is not a valid function of " + vars + ": " + msg);
+        throw InputError(parameter_name + " = '" + expressions
+                         + "' is not a valid function of " + vars + ": " + msg);
       }
     return f;
   }
 
   template std::unique_ptr<Function<2>>
-  make_function<2>(const std::string &, const unsigned int, const std::string &);
+  make_function<2>(const std::string &,
+                   const unsigned int,
+                   const std::string &);
   template std::unique_ptr<Function<3>>
-  make_function<3>(const std::string &, const unsigned int, const std::string &);
-
-  PVDRecord::PVDRecord(const std::string &pvd_filename)
-    : pvd_filename(pvd_filename)
-  {}
-
-  void
-  PVDRecord::add(const double time, const std::string &relative_filename)
-  {
-    records.emplace_back(time, relative_filename);
-    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      {
-        std::ofstream out(pvd_filename);
-        DataOutBase::write_pvd_record(out, records);
-      }
-  }
-
-  void
-  PVDRecord::truncate_after(const double time)
-  {
-    while (!records.empty() && records.back().first > time * (1 + 1e-12))
-      records.pop_back();
-  }
+  make_function<3>(const std::string &,
+                   const unsigned int,
+                   const std::string &);
 } // namespace ifem

@@ -94,7 +94,15 @@ namespace ifem
     prm.declare_entry("Write fields",
                       "true",
                       Patterns::Bool(),
-                      "Write the .pvtu/.vtu field files at all.");
+                      "Write the field files at all.");
+    prm.declare_entry("Output format",
+                      "vtu",
+                      Patterns::Selection("vtu|hdf5"),
+                      "vtu: per output step NAME-NNNN.pvtu with one "
+                      "NAME-NNNN.RRRR.vtu per rank, listed in NAME.pvd; "
+                      "hdf5: per output step one NAME-NNNN.h5 with the "
+                      "mesh and fields of all ranks, listed in NAME.xdmf "
+                      "(a time series in ParaView), for runs on many ranks.");
     prm.leave_subsection();
   }
 
@@ -105,6 +113,7 @@ namespace ifem
     directory    = prm.get("Output directory");
     interval     = prm.get_integer("Output interval");
     write_fields = prm.get_bool("Write fields");
+    format = prm.get("Output format") == "hdf5" ? Format::hdf5 : Format::vtu;
     prm.leave_subsection();
   }
 

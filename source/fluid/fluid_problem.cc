@@ -1,4 +1,5 @@
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/base/functions.h>
 #include <ifem/base/statistics.h>
 #include <ifem/fluid/fluid_problem.h>
@@ -7,7 +8,6 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
@@ -100,7 +100,7 @@ namespace ifem
       write_parameters(prm, output.file("parameters.prm"));
       statistics
         = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
-      PVDRecord         record(output.file("solution.pvd"));
+      FieldSeries       record(output, "solution");
       const std::string checkpoint = output.file("checkpoint");
 
       if (checkpointing.restart)
@@ -122,14 +122,9 @@ namespace ifem
           if (output.write_fields && output.interval > 0)
             for (unsigned int s = 0; s <= ns->step_number();
                  s += output.interval)
-              {
-                const std::string name
-                  = "solution-" + Utilities::int_to_string(s, 4) + ".pvtu";
-                if (std::filesystem::exists(output.file(name)))
-                  record.add(step_time.count(s) ? step_time[s]
-                                                : s * params.time.dt,
-                             name);
-              }
+              record.add_existing("solution-" + Utilities::int_to_string(s, 4),
+                                  step_time.count(s) ? step_time[s]
+                                                     : s * params.time.dt);
           if (Utilities::MPI::this_mpi_process(comm) == 0)
             std::cout << "restart from '" << checkpoint << "' at step "
                       << ns->step_number() << ", t = " << ns->time()

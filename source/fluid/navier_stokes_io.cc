@@ -1,6 +1,7 @@
 // NavierStokes: mesh refinement with solution transfer, checkpoint and
 // restart, field output.
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/timer.h>
@@ -177,7 +178,7 @@ namespace ifem
     void
     NavierStokes<dim>::write_output(const std::string &directory,
                                     const unsigned int index,
-                                    PVDRecord         &record) const
+                                    FieldSeries       &series) const
     {
       TimerOutput::Scope       scope(timer, "output");
       std::vector<std::string> names(dim, "velocity");
@@ -201,8 +202,13 @@ namespace ifem
       data_out.add_data_vector(subdomain, "subdomain");
       data_out.build_patches(mapping);
       // The output contract names the files solution-NNNN.pvtu with one
-      // solution-NNNN.R.vtu per rank.
+      // solution-NNNN.R.vtu per rank, or solution-NNNN.h5.
       const std::string base = "solution-" + Utilities::int_to_string(index, 4);
+      if (series.hdf5())
+        {
+          series.write_hdf5(data_out, base, current_time);
+          return;
+        }
       const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
       const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
       {
@@ -220,7 +226,7 @@ namespace ifem
           std::ofstream out(directory + "/" + name);
           data_out.write_pvtu_record(out, pieces);
         }
-      record.add(current_time, name);
+      series.add(current_time, name);
     }
 
 #define IFEM_INSTANTIATE(dim)                                             \
@@ -229,7 +235,7 @@ namespace ifem
   template void NavierStokes<dim>::load(const std::string &, const bool); \
   template void NavierStokes<dim>::write_output(const std::string &,      \
                                                 const unsigned int,       \
-                                                PVDRecord &) const;
+                                                FieldSeries &) const;
 
     IFEM_INSTANTIATE(2)
     IFEM_INSTANTIATE(3)

@@ -3,6 +3,7 @@
 // the fluid's walls (doc/electrokinetics.md).
 
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/base/functions.h>
 #include <ifem/coupling/transfer.h>
 #include <ifem/fluid/navier_stokes.h>
@@ -90,7 +91,7 @@ namespace ifem
                                                         ns->get_mapping(),
                                                         *electric_params);
       electric_record
-        = std::make_unique<PVDRecord>(output.file("electric_field.pvd"));
+        = std::make_unique<FieldSeries>(output, "electric_field", comm);
       for (auto &term : interaction_terms)
         if (term->uses_electric_field())
           term->set_electric_field(*electric_field);
@@ -239,10 +240,11 @@ namespace ifem
     {
       if (!electric_field)
         return;
-      const std::string name = electric_field->write_output(output.directory,
-                                                            "electric_field",
-                                                            step);
-      electric_record->add(ns->time(), name);
+      electric_field->write_output(*electric_record,
+                                   output.directory,
+                                   "electric_field",
+                                   step,
+                                   ns->time());
     }
 
     template <int dim>

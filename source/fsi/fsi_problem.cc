@@ -3,6 +3,7 @@
 // step_parts.cc, statistics in statistics.cc, checkpoints in checkpoint.cc.
 
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/base/functions.h>
 #include <ifem/base/statistics.h>
 #include <ifem/coupling/parameters.h>
@@ -25,7 +26,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -354,23 +354,11 @@ namespace ifem
       write_parameters(prm, output.file("parameters.prm"));
       statistics
         = std::make_unique<Statistics>(comm, output.file("statistics.csv"));
-      fluid_record = std::make_unique<PVDRecord>(output.file("solution.pvd"));
+      fluid_record = std::make_unique<FieldSeries>(output, "solution", comm);
 
       const std::string checkpoint = output.file("checkpoint");
       if (params.checkpoint.restart)
-        {
-          ns->load(checkpoint);
-          // the field files written so far stay in the fluid's series
-          if (output.write_fields && output.interval > 0)
-            for (unsigned int k = 0; k <= ns->step_number();
-                 k += output.interval)
-              {
-                const std::string name
-                  = "solution-" + Utilities::int_to_string(k, 4) + ".pvtu";
-                if (std::filesystem::exists(output.file(name)))
-                  fluid_record->add(k * fluid_params.time.dt, name);
-              }
-        }
+        ns->load(checkpoint);
       else
         {
           ns->make_mesh();
@@ -466,6 +454,19 @@ namespace ifem
         }
       if (params.checkpoint.restart)
         {
+          // the field files written so far stay in the series
+          if (output.write_fields && output.interval > 0)
+            for (unsigned int k = 0; k <= ns->step_number();
+                 k += output.interval)
+              {
+                const double      t    = k * fluid_params.time.dt;
+                const std::string nnnn = Utilities::int_to_string(k, 4);
+                fluid_record->add_existing("solution-" + nnnn, t);
+                if (electric_record)
+                  electric_record->add_existing("electric_field_" + nnnn, t);
+                for (auto &s : solids)
+                  s->solid->continue_output(k, t);
+              }
           if (Utilities::MPI::this_mpi_process(comm) == 0)
             std::cout << "restart from '" << checkpoint << "' at step "
                       << ns->step_number() << ", t = " << ns->time()

@@ -108,6 +108,7 @@ namespace ifem
                            "with the fluid, FSI/Gravity acts on it, and the "
                            "FSI Output decides its output); remove the entry");
       solid_params.output.write_fields = output.write_fields;
+      solid_params.output.format       = output.format;
 
       Triangulation<dim> shape;
       make_solid_mesh(solid_params, shape);

@@ -1,4 +1,5 @@
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/physics/electric_field.h>
 
 #include <deal.II/base/mpi.h>
@@ -931,6 +932,30 @@ namespace ifem
         counter,
         triangulation.get_communicator(),
         4);
+    }
+
+
+
+    template <int dim>
+    void
+    ElectricField<dim>::write_output(FieldSeries       &series,
+                                     const std::string &directory,
+                                     const std::string &basename,
+                                     const unsigned int counter,
+                                     const double       time) const
+    {
+      if (!series.hdf5())
+        {
+          series.add(time, write_output(directory, basename, counter));
+          return;
+        }
+      DataOut<dim> data_out;
+      data_out.attach_triangulation(triangulation);
+      add_data_vectors(data_out);
+      data_out.build_patches(mapping, parameters.degree);
+      series.write_hdf5(data_out,
+                        basename + "_" + Utilities::int_to_string(counter, 4),
+                        time);
     }
 
 

@@ -1,4 +1,5 @@
 #include <ifem/base/exceptions.h>
+#include <ifem/base/field_series.h>
 #include <ifem/base/functions.h>
 #include <ifem/base/statistics.h>
 #include <ifem/solid/solid.h>
@@ -521,7 +522,7 @@ namespace ifem
       statistics = std::make_unique<Statistics>(comm,
                                                 parameters.output.file(
                                                   "statistics.csv"));
-      pvd = std::make_unique<PVDRecord>(parameters.output.file("solid.pvd"));
+      series = std::make_unique<FieldSeries>(parameters.output, "solid", comm);
       if (parameters.output.write_fields)
         write_output(0, 0.);
 
@@ -740,11 +741,11 @@ namespace ifem
       // an output): do not record it twice
       if (n_outputs > 0 && step == last_output_step && time == last_output_time)
         return;
-      if (!pvd)
+      if (!series)
         {
           parameters.output.create_directory();
-          pvd
-            = std::make_unique<PVDRecord>(parameters.output.file("solid.pvd"));
+          series
+            = std::make_unique<FieldSeries>(parameters.output, "solid", comm);
         }
       TimerOutput::Scope scope(timer, "output");
       // cell averages of the Cauchy stress and of J
@@ -815,12 +816,13 @@ namespace ifem
       const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
       const unsigned int rank    = Utilities::MPI::this_mpi_process(comm);
       const std::string  base    = "solid-" + Utilities::int_to_string(step, 4);
-      std::string        record;
-      if (n_ranks == 1)
+      if (series->hdf5())
+        series->write_hdf5(data_out, base, time);
+      else if (n_ranks == 1)
         {
           std::ofstream out(parameters.output.file(base + ".vtu"));
           data_out.write_vtu(out);
-          record = base + ".vtu";
+          series->add(time, base + ".vtu");
         }
       else
         {
@@ -837,12 +839,30 @@ namespace ifem
               std::ofstream pout(parameters.output.file(base + ".pvtu"));
               data_out.write_pvtu_record(pout, pieces);
             }
-          record = base + ".pvtu";
+          series->add(time, base + ".pvtu");
         }
-      pvd->add(time, record);
       ++n_outputs;
       last_output_step = step;
       last_output_time = time;
+    }
+
+    template <int dim>
+    void
+    Solid<dim>::continue_output(const unsigned int step, const double time)
+    {
+      if (!series)
+        {
+          parameters.output.create_directory();
+          series
+            = std::make_unique<FieldSeries>(parameters.output, "solid", comm);
+        }
+      if (series->add_existing("solid-" + Utilities::int_to_string(step, 4),
+                               time))
+        {
+          ++n_outputs;
+          last_output_step = step;
+          last_output_time = time;
+        }
     }
 
     template class Solid<2>;

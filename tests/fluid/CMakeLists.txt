@@ -44,6 +44,11 @@ ifem_add_prm_test(NAME fluid_bad_direct_solver PRM ${CMAKE_SOURCE_DIR}/prm/cavit
   EXPECT_FAILURE "Linear solver/Direct solver = Amesos_Umfpack")
 ifem_add_prm_test(NAME fluid_bad_entry PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_entry.prm
   EXPECT_FAILURE "Viscosty")
+ifem_add_prm_test(NAME fluid_bad_output_format PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_output_format.prm
+  EXPECT_FAILURE "Output format")
+ifem_add_prm_test(NAME fluid_bad_output_format_set PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Output/Output format=vtk"
+  EXPECT_FAILURE "Output/Output format=vtk")
 # DFG 2D-1 on a coarser mesh (level 3 without the cylinder box): FEATFLOW
 # within 1.5 % (cD), 25 % (cL), 1 % (dp), and a regression of the values
 # on 1 and 2 ranks. The shipped scene (0.5 %, 5 %, 0.5 %) is a benchmark.
@@ -72,6 +77,24 @@ ifem_add_test(NAME fluid_extra_mass SOURCE extra_mass.cc COMPONENTS base fluid M
 # is exact for a flow linear in t.
 ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
 ifem_add_test(NAME fluid_restart SOURCE restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
+# The hdf5 output across a restart with a new dt: one .h5 per output step,
+# the .xdmf series continued, u = (t, 0) at every node; 1 and 2 ranks.
+ifem_add_test(NAME fluid_hdf5_restart SOURCE hdf5_restart.cc COMPONENTS base fluid ARGS ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
+ifem_add_test(NAME fluid_hdf5_restart SOURCE hdf5_restart.cc COMPONENTS base fluid MPI 2 ARGS ${CMAKE_CURRENT_SOURCE_DIR}/restart_new_dt.prm)
+# Checkpoints portable across rank counts: 6 steps + checkpoint on 1 (2)
+# ranks continued on 2 (1) to 12 equal 12 steps on 1 and on 2 ranks.
+foreach(_np 1 2)
+  ifem_add_test(NAME fluid_restart_ranks_write SOURCE restart_ranks.cc COMPONENTS base fluid MPI ${_np}
+    PROGRAM fluid_restart_ranks ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_BINARY_DIR}/fluid_restart_ranks_shared write)
+  set_tests_properties(fluid_restart_ranks_write.mpirun${_np} PROPERTIES
+    FIXTURES_SETUP fluid_checkpoint_${_np}_ranks)
+endforeach()
+foreach(_np 1 2)
+  ifem_add_test(NAME fluid_restart_ranks SOURCE restart_ranks.cc COMPONENTS base fluid MPI ${_np}
+    PROGRAM fluid_restart_ranks ARGS ${CMAKE_SOURCE_DIR}/prm/dfg_2d2.prm ${CMAKE_CURRENT_BINARY_DIR}/fluid_restart_ranks_shared continue)
+  set_tests_properties(fluid_restart_ranks.mpirun${_np} PROPERTIES
+    FIXTURES_REQUIRED "fluid_checkpoint_1_ranks;fluid_checkpoint_2_ranks")
+endforeach()
 # The DFG 3D channel generator (Grid generator = dfg_3d_channel).
 ifem_add_test(NAME fluid_dfg_3d_mesh SOURCE dfg_3d_mesh.cc COMPONENTS base)
 # boundary-condition tests (doc/fluid.md, "Boundary conditions: how they

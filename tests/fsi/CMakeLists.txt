@@ -145,7 +145,8 @@ ifem_add_prm_test(NAME fsi_bad_force_solids
   EXPECT_FAILURE "FSI/Force solids: 'flag' is not one of FSI/Solids")
 # Checkpoint/restart: 12 steps = 6 + restart + 6 (statistics.csv, every
 # column but the wall time), explicit and semi-implicit, 1 and 2 ranks; the
-# 2-rank run also continues a 1-rank FSI1 checkpoint (a fixture).
+# 2-rank run also continues a 1-rank FSI1 checkpoint (a fixture), and a
+# 1-rank run a 2-rank one.
 foreach(_np 1 2)
   ifem_add_test(NAME fsi_restart SOURCE restart.cc COMPONENTS fsi MPI ${_np}
     ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
@@ -155,7 +156,14 @@ endforeach()
 set_tests_properties(fsi_restart.mpirun1 PROPERTIES
   FIXTURES_SETUP fsi_restart_1_rank)
 set_tests_properties(fsi_restart.mpirun2 PROPERTIES
-  FIXTURES_REQUIRED fsi_restart_1_rank)
+  FIXTURES_REQUIRED fsi_restart_1_rank FIXTURES_SETUP fsi_restart_2_ranks)
+# ... and a 2-rank FSI1 checkpoint continued on 1 rank.
+ifem_add_test(NAME fsi_restart_from_2_ranks SOURCE restart.cc COMPONENTS fsi
+  PROGRAM fsi_restart ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ${CMAKE_CURRENT_BINARY_DIR}/fsi_restart_shared
+  ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm from-2-ranks)
+set_tests_properties(fsi_restart_from_2_ranks PROPERTIES
+  FIXTURES_REQUIRED "fsi_restart_1_rank;fsi_restart_2_ranks")
 # The implicit elastic coupling term (FSI/Coupling scheme = implicit): its
 # block forces sum to the spread -f_int(d(u)) and its block Jacobian equals
 # a finite difference of the spread elastic force w.r.t. the fluid

@@ -20,8 +20,12 @@
 //       it) continues that checkpoint to 10 steps on 2 ranks and compares
 //       with the 1-rank run to 1e-8 relative (1 and 2 ranks differ in the
 //       order of sums); columns below 1e-6 (the transfer balance checks,
-//       round-off of 1e-12 and less) to 1e-14 absolute.
-//   restart PRM [SHARED FLAG_PRM]
+//       round-off of 1e-12 and less) to 1e-14 absolute. The 2-rank run
+//       also leaves in SHARED the checkpoint of 5 steps on 2 ranks;
+//   (f) with the argument 'from-2-ranks' (a ctest fixture after (e)'s
+//       2-rank run), on 1 rank only: that checkpoint continued to 10
+//       steps, against the uninterrupted 1-rank run, as in (e).
+//   restart PRM [SHARED FLAG_PRM [from-2-ranks]]
 #include <ifem/base/exceptions.h>
 #include <ifem/base/parameters.h>
 #include <ifem/fsi/fsi_problem.h>
@@ -135,6 +139,17 @@ main(int argc, char **argv)
       }
     MPI_Barrier(MPI_COMM_WORLD);
   };
+  if (argc > 4 && std::string(argv[4]) == "from-2-ranks")
+    {
+      copy(shared + "/part-2-ranks", "from-2-ranks");
+      run(flag,
+          {{"Output/Output directory", "from-2-ranks"},
+           {"Time stepping/End time", "0.4"},
+           {"Output/Restart", "true"}},
+          flag_case);
+      compare(shared + "/full", "from-2-ranks", 1e-8, 1e-6, 11);
+      return ifem_tests::exit_code();
+    }
   for (const std::string scheme : {"explicit", "semi-implicit"})
     {
       const std::string full = "full-" + scheme, part = "restarted-" + scheme;
@@ -179,6 +194,11 @@ main(int argc, char **argv)
            {"Output/Restart", "true"}},
           flag_case);
       compare(shared + "/full", "cross-ranks", 1e-8, 1e-6, 11);
+      run(flag,
+          {{"Output/Output directory", shared + "/part-2-ranks"},
+           {"Time stepping/End time", "0.2"},
+           {"Output/Checkpoint interval", "5"}},
+          flag_case);
     }
 
   const std::string fsi_file = "restarted-explicit/checkpoint.fsi";

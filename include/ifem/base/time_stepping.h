@@ -69,13 +69,22 @@ namespace ifem
 
   /**
    * The `Output` subsection: `Output directory`, `Output interval` (every
-   * n-th step writes the field files; 0 writes only the last step).
+   * n-th step writes the field files; 0 writes only the last step),
+   * `Write fields`, `Output format` (vtu: .pvtu + one .vtu per rank and
+   * step, in a .pvd; hdf5: one .h5 per step, in an .xdmf).
    */
   struct OutputParameters
   {
+    enum class Format
+    {
+      vtu,
+      hdf5
+    };
+
     std::string  directory    = "output";
     unsigned int interval     = 1;
     bool         write_fields = true;
+    Format       format       = Format::vtu;
 
     static void
     declare_parameters(ParameterHandler  &prm,

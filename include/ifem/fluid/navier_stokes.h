@@ -38,6 +38,8 @@
 
 namespace ifem
 {
+  class FieldSeries;
+
   namespace fluid
   {
     using namespace dealii;
@@ -351,13 +353,15 @@ namespace ifem
       /** @} */
 
       /**
-       * Writes solution-NNNN.pvtu (velocity, pressure, subdomain) into
-       * @p directory with NNNN = @p index and adds it to @p record.
+       * Writes the fields velocity, pressure and subdomain of step
+       * NNNN = @p index into @p directory as solution-NNNN.pvtu (with a
+       * solution-NNNN.RRRR.vtu per rank) or solution-NNNN.h5, in the
+       * format of @p series, and adds it to @p series.
        */
       void
       write_output(const std::string &directory,
                    const unsigned int index,
-                   PVDRecord         &record) const;
+                   FieldSeries       &series) const;
 
       /** @name Access for monitors, coupling and FSI drivers */
       /** @{ */

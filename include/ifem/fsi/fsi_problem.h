@@ -37,7 +37,7 @@
 namespace ifem
 {
   class Statistics;
-  class PVDRecord;
+  class FieldSeries;
 
   namespace fluid
   {
@@ -490,7 +490,7 @@ namespace ifem
       /** `Electric field`, if the scene has that subsection. */
       std::unique_ptr<physics::ElectricFieldParameters> electric_params;
       std::unique_ptr<physics::ElectricField<dim>>      electric_field;
-      std::unique_ptr<PVDRecord>                        electric_record;
+      std::unique_ptr<FieldSeries>                      electric_record;
       /** The solids of each `Electric field/Solid media` item. */
       std::vector<std::vector<unsigned int>> medium_solids;
       Tensor<1, dim>                         gravity;
@@ -522,7 +522,7 @@ namespace ifem
       std::unique_ptr<Triangulation<dim>>                coarse_fluid_mesh;
       std::vector<std::pair<unsigned int, unsigned int>> warned_pairs;
       std::unique_ptr<Statistics>                        statistics;
-      std::unique_ptr<PVDRecord>                         fluid_record;
+      std::unique_ptr<FieldSeries>                       fluid_record;
       /** Per velocity component, the locally owned fluid DoFs. */
       std::vector<IndexSet> component_dofs;
       /** The fluid's du/dt of the step, for the monitors. */

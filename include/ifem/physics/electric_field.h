@@ -39,6 +39,8 @@ namespace dealii
 
 namespace ifem
 {
+  class FieldSeries;
+
   namespace physics
   {
     using namespace dealii;
@@ -254,13 +256,23 @@ namespace ifem
       /**
        * Writes phi, E and |E_rms|^2 to @p directory as
        * @p basename_NNNN.pvtu (NNNN = @p counter) with its .vtu pieces.
-       * Collective. Returns the .pvtu's name (without the directory), for a
-       * PVDRecord.
+       * Collective. Returns the .pvtu's name (without the directory).
        */
       std::string
       write_output(const std::string &directory,
                    const std::string &basename,
                    const unsigned int counter = 0) const;
+
+      /**
+       * The same fields at @p time in the format of @p series (vtu: as
+       * above, in @p directory; hdf5: @p basename_NNNN.h5), added to it.
+       */
+      void
+      write_output(FieldSeries       &series,
+                   const std::string &directory,
+                   const std::string &basename,
+                   const unsigned int counter,
+                   const double       time) const;
 
       const ElectricFieldParameters &
       get_parameters() const;

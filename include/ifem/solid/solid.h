@@ -43,7 +43,7 @@
 namespace ifem
 {
   class Statistics;
-  class PVDRecord;
+  class FieldSeries;
 
   namespace solid
   {
@@ -502,9 +502,19 @@ namespace ifem
       void
       set_displacement(const Vector<double> &u);
 
-      /** Writes solid-NNNN.vtu/.pvtu and adds it to solid.pvd. */
+      /**
+       * Writes solid-NNNN.vtu/.pvtu (listed in solid.pvd) or solid-NNNN.h5
+       * (listed in solid.xdmf), in the `Output format`.
+       */
       void
       write_output(const unsigned int step, const double time);
+
+      /**
+       * Restart: adds the field file of @p step that a run before this one
+       * wrote, if it exists, at @p time to the series.
+       */
+      void
+      continue_output(const unsigned int step, const double time);
 
       /** Newton and linear iterations of the last solve. */
       unsigned int last_newton_iterations = 0, last_linear_iterations = 0;
@@ -675,12 +685,12 @@ namespace ifem
       std::vector<std::array<bool, dim>>                    clamped;
       bool                                                  any_clamped = false;
 
-      TimerOutput                 timer;
-      std::unique_ptr<Statistics> statistics;
-      std::unique_ptr<PVDRecord>  pvd;
-      unsigned int                n_outputs = 0, last_output_step = 0;
-      double                      last_output_time = 0;
-      double                      wall_start;
+      TimerOutput                  timer;
+      std::unique_ptr<Statistics>  statistics;
+      std::unique_ptr<FieldSeries> series;
+      unsigned int                 n_outputs = 0, last_output_step = 0;
+      double                       last_output_time = 0;
+      double                       wall_start;
     };
   } // namespace solid
 } // namespace ifem
