@@ -164,7 +164,8 @@ ifem_add_test(NAME fsi_restart_from_2_ranks SOURCE restart.cc COMPONENTS fsi
   ${CMAKE_SOURCE_DIR}/prm/turek_hron_fsi1.prm from-2-ranks)
 set_tests_properties(fsi_restart_from_2_ranks PROPERTIES
   FIXTURES_REQUIRED "fsi_restart_1_rank;fsi_restart_2_ranks")
-# The field series (fluid and solid, hdf5 and vtu) continued at a restart.
+# The field series (fluid, solid, electric field; hdf5 and vtu) continued
+# at a restart; 1 and 2 ranks.
 ifem_add_test(NAME fsi_hdf5_restart SOURCE hdf5_restart.cc COMPONENTS fsi
   ARGS ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm)
 ifem_add_test(NAME fsi_hdf5_restart SOURCE hdf5_restart.cc COMPONENTS fsi MPI 2

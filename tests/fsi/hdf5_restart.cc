@@ -1,15 +1,17 @@
 // The FSI driver's field series across a restart, in both output formats:
-// the disc in the cavity (prm/disc_in_cavity.prm, the argument) on a
-// coarse mesh, dt 0.02, output every step, 2 steps with a checkpoint at 2,
-// then a restart to 4 steps in the same Output directory.
-//   - Output format = hdf5: exactly solution-0000.h5 ... solution-0004.h5
-//     and disc/solid-0000.h5 ... disc/solid-0004.h5 (one per output step
-//     whatever the number of ranks), no .vtu; solution.xdmf and
-//     disc/solid.xdmf list the 5 steps at t = 0, 0.02, ..., 0.08, each data
-//     item an existing data set of the stated dimensions, the first 3 as
-//     the run before the restart wrote them;
-//   - Output format = vtu: solution.pvd and disc/solid.pvd list the 5
-//     steps at their times.
+// the disc in the cavity (prm/disc_in_cavity.prm, the argument) with an
+// electric field (electrodes on the walls 2 and 3) on a coarse mesh, dt
+// 0.02, output every step, 2 steps with a checkpoint at 2, then a restart
+// to 4 steps in the same Output directory.
+//   - Output format = hdf5: exactly solution-0000.h5 ... solution-0004.h5,
+//     disc/solid-0000.h5 ... disc/solid-0004.h5 and electric_field_0000.h5
+//     ... electric_field_0004.h5 (one per output step whatever the number
+//     of ranks), no .vtu; solution.xdmf, disc/solid.xdmf and
+//     electric_field.xdmf list the 5 steps at t = 0, 0.02, ..., 0.08, each
+//     data item an existing data set of the stated dimensions, the first 3
+//     as the run before the restart wrote them;
+//   - Output format = vtu: solution.pvd, disc/solid.pvd and
+//     electric_field.pvd list the 5 steps at their times.
 //   hdf5_restart PRM
 #include <ifem/base/parameters.h>
 
@@ -78,7 +80,10 @@ main(int argc, char **argv)
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   if (argc < 2)
     return 1;
-  const std::string text = ifem::read_file(argv[1]);
+  const std::string text = ifem::read_file(argv[1])
+                           + "subsection Electric field\n"
+                             "  set Electrodes = 2 : 1, 3 : 0\n"
+                             "end\n";
   const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   const std::vector<double> times = {0, 0.02, 0.04, 0.06, 0.08};
   for (const std::string format : {"hdf5", "vtu"})
@@ -91,6 +96,8 @@ main(int argc, char **argv)
         = ifem_tests::read_xdmf(format + "/solution.xdmf");
       const auto solid_before
         = ifem_tests::read_xdmf(format + "/disc/solid.xdmf");
+      const auto electric_before
+        = ifem_tests::read_xdmf(format + "/electric_field.xdmf");
       MPI_Barrier(MPI_COMM_WORLD);
       run(text,
           format,
@@ -99,36 +106,48 @@ main(int argc, char **argv)
         continue;
       if (format == "vtu")
         {
-          const bool fluid = same_times(pvd_times("vtu/solution.pvd"), times);
-          const bool solid = same_times(pvd_times("vtu/disc/solid.pvd"), times);
-          std::cout << "vtu: solution.pvd and disc/solid.pvd across the "
-                       "restart: "
-                    << (fluid && solid ? "5 steps at 0, 0.02, ..., 0.08"
-                                       : "WRONG STEPS")
+          bool all = true;
+          for (const std::string pvd :
+               {"solution.pvd", "disc/solid.pvd", "electric_field.pvd"})
+            {
+              const bool ok = same_times(pvd_times("vtu/" + pvd), times);
+              ifem_tests::check("vtu: " + pvd + " lists every step", ok);
+              all = all && ok;
+            }
+          std::cout << "vtu: solution.pvd, disc/solid.pvd and "
+                       "electric_field.pvd across the restart: "
+                    << (all ? "5 steps at 0, 0.02, ..., 0.08" : "WRONG STEPS")
                     << std::endl;
-          ifem_tests::check("vtu: solution.pvd lists every step", fluid);
-          ifem_tests::check("vtu: disc/solid.pvd lists every step", solid);
           continue;
         }
-      for (const auto &[directory, name, before] :
+      ifem_tests::check(
+        "hdf5: no .vtu",
+        ifem_tests::files_ending_in("hdf5", "vtu").empty()
+          && ifem_tests::files_ending_in("hdf5/disc", "vtu").empty());
+      for (const auto &[directory, name, separator, before] :
            {std::make_tuple(std::string("hdf5"),
                             std::string("solution"),
+                            std::string("-"),
                             fluid_before),
             std::make_tuple(std::string("hdf5/disc"),
                             std::string("solid"),
-                            solid_before)})
+                            std::string("-"),
+                            solid_before),
+            std::make_tuple(std::string("hdf5"),
+                            std::string("electric_field"),
+                            std::string("_"),
+                            electric_before)})
         {
-          std::vector<std::string> expected;
+          std::vector<std::string> expected, files;
           for (unsigned int s = 0; s < times.size(); ++s)
-            expected.push_back(name + "-" + Utilities::int_to_string(s, 4)
+            expected.push_back(name + separator + Utilities::int_to_string(s, 4)
                                + ".h5");
+          for (const auto &f : ifem_tests::files_ending_in(directory, ".h5"))
+            if (f.rfind(name + separator, 0) == 0)
+              files.push_back(f);
           const std::string what = "hdf5: " + name + ": ";
           ifem_tests::check(what + "one .h5 per output step",
-                            ifem_tests::files_ending_in(directory, ".h5")
-                              == expected);
-          ifem_tests::check(
-            what + "no .vtu",
-            ifem_tests::files_ending_in(directory, "vtu").empty());
+                            files == expected);
           const auto steps
             = ifem_tests::read_xdmf(directory + "/" + name + ".xdmf");
           bool listed = steps.size() == times.size();
