@@ -1,5 +1,6 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/base/mesh.h>
+#include <ifem/base/vessel.h>
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
@@ -290,6 +291,16 @@ namespace ifem
       }
     else if (params.grid_generator == "evans_fung")
       evans_fung_from_arguments(tria, params.grid_arguments);
+    else if (params.grid_generator == "contraction"
+             || params.grid_generator == "crescent")
+      {
+        if constexpr (dim != 2)
+          throw wrong_dimension(params.grid_generator, 2);
+        else
+          vessel_mesh_from_arguments(tria,
+                                     params.grid_generator,
+                                     params.grid_arguments);
+      }
     else if (params.grid_generator == "file")
       {
         GridIn<dim> grid_in(tria);

@@ -185,6 +185,12 @@ ifem_add_test(NAME scenes_disc_turn SOURCE ${_checks}
 ifem_add_test(NAME scenes_evans_fung_mesh SOURCE evans_fung_mesh.cc
   COMPONENTS base)
 
+# The contraction scene's meshes (Mesh/Grid generator = contraction,
+# crescent): the walls and the crescent's boundary on the shape to
+# round-off at every level, the Q1 area converging at order 2 to the closed
+# forms, the crescent's area the Evans-Fung cell's.
+ifem_add_test(NAME scenes_vessel_mesh SOURCE vessel_mesh.cc COMPONENTS base)
+
 # A deformable cell in simple shear (prm/cell_in_shear.prm; doc/fsi_scenes.md,
 # "A deformable cell in simple shear"): the Taylor deformation D and the
 # inclination over the last quarter of the run against small-deformation

@@ -22,7 +22,8 @@ namespace ifem
    * The entries of a `Mesh` subsection:
    * - `Grid generator`: `dfg_3d_channel` (3d only, dfg_3d_channel()),
    *   `turek_hron_channel` (2d only, turek_hron_channel()), `evans_fung`
-   *   (evans_fung()), or
+   *   (evans_fung()), `contraction` and `crescent` (2d only, contraction()
+   *   and crescent() of ifem/base/vessel.h), or
    *   a GridGenerator function name (as
    *   GridGenerator::generate_from_name_and_arguments() knows them, e.g.
    *   `hyper_rectangle`, `subdivided_hyper_rectangle`, `channel_with_cylinder`)
