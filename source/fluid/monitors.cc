@@ -81,12 +81,13 @@ namespace ifem
         return v;
       }
 
-      /** The comma-separated boundary ids of @p entry, each once. */
+      /** The comma-separated boundary ids of @p text (an item of @p entry),
+          each once. */
       std::vector<types::boundary_id>
-      parse_boundary_ids(ParameterHandler &prm, const std::string &entry)
+      boundary_ids_of(const std::string &text, const std::string &entry)
       {
         std::vector<types::boundary_id> ids;
-        const std::string               value = Utilities::trim(prm.get(entry));
+        const std::string               value = Utilities::trim(text);
         if (value.empty())
           return ids;
         for (const auto &item : split(value, ','))
@@ -103,6 +104,13 @@ namespace ifem
             ids.push_back(id);
           }
         return ids;
+      }
+
+      /** The comma-separated boundary ids of @p entry, each once. */
+      std::vector<types::boundary_id>
+      parse_boundary_ids(ParameterHandler &prm, const std::string &entry)
+      {
+        return boundary_ids_of(prm.get(entry), entry);
       }
 
       template <int dim>
@@ -244,6 +252,13 @@ namespace ifem
         "mu_eff = gap (F_a - F_b) . t / (2 A |U_b - U_a|) (Eq. 23 of the "
         "paper), with the walls' forces F, area A, distance gap and mean "
         "velocities U from the mesh and the solution. Empty: off.");
+      prm.declare_entry("Flux boundaries",
+                        "",
+                        Patterns::Anything(),
+                        "'NAME: id, id, ...; NAME2: ...': column flux_NAME = "
+                        "int u . n ds over the boundary faces with these "
+                        "ids, n the fluid's outward normal (an outlet's "
+                        "flux is positive). Empty: off.");
       prm.declare_entry("Pressure difference points",
                         "",
                         Patterns::Anything(),
@@ -323,6 +338,29 @@ namespace ifem
                                + "' is not two points 'x1,y1 ; x2,y2'");
             for (unsigned int i = 0; i < 2; ++i)
               pressure_points[i] = to_point<dim>(parts[i], entry, parts[i]);
+          }
+      }
+
+      // Flux boundaries
+      {
+        const std::string entry = "Flux boundaries";
+        fluxes.clear();
+        std::set<std::string> names;
+        for (const auto &item : items_of(prm.get(entry)))
+          {
+            const auto parts = split(item, ':');
+            if (parts.size() != 2)
+              throw bad_item(entry, item, "is not 'NAME: id, id, ...'");
+            Flux flux;
+            flux.name = to_name(parts[0], entry, item);
+            flux.ids  = boundary_ids_of(parts[1], entry);
+            if (flux.ids.empty())
+              throw bad_item(entry, item, "has no boundary id");
+            if (!names.insert(flux.name).second)
+              throw bad_item(entry,
+                             item,
+                             "repeats the name '" + flux.name + "'");
+            fluxes.push_back(flux);
           }
       }
 
@@ -510,6 +548,8 @@ namespace ifem
       check_boundary_ids(dof_handler,
                          viscosity_walls,
                          "Effective viscosity walls");
+      for (const auto &flux : fluxes)
+        check_boundary_ids(dof_handler, flux.ids, "Flux boundaries");
       std::vector<Point<dim>>  points;
       std::vector<std::string> what;
       collect_points(points, what);
@@ -789,6 +829,10 @@ namespace ifem
                                                     time_derivative,
                                                     rho,
                                                     mu));
+
+      for (const auto &flux : fluxes)
+        stats.add_value("flux_" + flux.name,
+                        compute_flux(mapping, dof_handler, solution, flux.ids));
 
       std::vector<Point<dim>>  points;
       std::vector<std::string> what;

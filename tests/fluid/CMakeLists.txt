@@ -5,6 +5,8 @@ ifem_add_test(NAME fluid_monitors_poiseuille SOURCE monitors_poiseuille.cc COMPO
 ifem_add_test(NAME fluid_monitors_poiseuille SOURCE monitors_poiseuille.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_monitors_3d SOURCE monitors_3d.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_monitors_3d SOURCE monitors_3d.cc COMPONENTS base fluid MPI 2)
+ifem_add_test(NAME fluid_monitors_flux SOURCE monitors_flux.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_monitors_flux SOURCE monitors_flux.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid)

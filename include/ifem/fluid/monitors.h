@@ -1,8 +1,9 @@
 /**
  * @file
- * The fluid monitors: force on a set of boundaries and its coefficients, a
- * pressure difference, point probes (columns of statistics.csv) and line
- * probes (one csv file each). See doc/monitors.md.
+ * The fluid monitors: force on a set of boundaries and its coefficients,
+ * volume fluxes through named sets of boundaries, a pressure difference,
+ * point probes (columns of statistics.csv) and line probes (one csv file
+ * each). See doc/monitors.md.
  */
 #ifndef ifem_fluid_monitors_h
 #define ifem_fluid_monitors_h
@@ -47,6 +48,8 @@ namespace ifem
      *   velocity`, A = `Reference area`;
      * - `mu_eff`: the effective viscosity of the shear cell between the
      *   two walls `Effective viscosity walls` (compute_effective_viscosity());
+     * - `flux_NAME` for each flux NAME of `Flux boundaries`: int u . n ds
+     *   over its boundary ids, n the fluid's outward normal (compute_flux());
      * - `dp` = p(P1) - p(P2) for `Pressure difference points` P1; P2;
      * - `NAME_u`, `NAME_v`, (`NAME_w`), `NAME_p` for each point probe NAME.
      *
@@ -86,6 +89,13 @@ namespace ifem
       {
         std::string name;
         Point<dim>  point;
+      };
+
+      /** A named set of boundary ids whose volume flux becomes a column. */
+      struct Flux
+      {
+        std::string                     name;
+        std::vector<types::boundary_id> ids;
       };
 
       /** A named segment sampled at n equally spaced points into NAME.csv. */
@@ -187,6 +197,28 @@ namespace ifem
         const double                         rho,
         const double                         mu) const;
 
+      /**
+       * The volume flux int_S u . n ds of @p solution through the boundary
+       * faces S with one of the ids @p ids, n the outward normal of the
+       * fluid domain (positive out of the domain), by the Gauss rule of
+       * degree + 1 points on each face (exact for the finite element
+       * function on a straight-sided mesh). Equal on all ranks. Throws
+       * InputError naming `Monitors/Flux boundaries` if no boundary face
+       * carries one of the ids. Collective.
+       */
+      static double
+      compute_flux(const Mapping<dim>                    &mapping,
+                   const DoFHandler<dim>                 &dof_handler,
+                   const TrilinosWrappers::MPI::Vector   &solution,
+                   const std::vector<types::boundary_id> &ids);
+
+      /** The fluxes of `Flux boundaries`, in the order given. */
+      const std::vector<Flux> &
+      get_fluxes() const
+      {
+        return fluxes;
+      }
+
       /** `Effective viscosity walls`; empty if mu_eff is off. */
       const std::vector<types::boundary_id> &
       get_viscosity_walls() const
@@ -278,6 +310,7 @@ namespace ifem
       double                          reference_length   = 1.;
       double                          reference_area     = 1.;
       std::vector<types::boundary_id> viscosity_walls;
+      std::vector<Flux>               fluxes;
 
       bool                      pressure_difference = false;
       std::array<Point<dim>, 2> pressure_points;
