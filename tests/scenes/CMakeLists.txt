@@ -248,3 +248,14 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
   COMPONENTS fsi PROGRAM scenes_rbc_aggregate LABELS benchmark TIMEOUT 7200
   ARGS ${_aggregate} --rate 3 --min-clusters 3
     --set "Output/Output directory=output-rbc-aggregate-3")
+
+# Normal and sickle cells through a contraction (prm/rbc_contraction.prm,
+# prm/rbc_contraction_sickle.prm; doc/fsi_scenes.md, section 10): every
+# normal cell's centroid passes the throat within the run, and the sickle
+# case's mean flow rate over the last quarter of the run is below half the
+# normal case's (label benchmark).
+ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
+  COMPONENTS fsi LABELS benchmark TIMEOUT 7200
+  ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_contraction.prm
+    --sickle ${CMAKE_SOURCE_DIR}/prm/rbc_contraction_sickle.prm
+    --set "Output/Write fields=false")
