@@ -185,6 +185,12 @@ ifem_add_test(NAME scenes_disc_turn SOURCE ${_checks}
 ifem_add_test(NAME scenes_evans_fung_mesh SOURCE evans_fung_mesh.cc
   COMPONENTS base)
 
+# The contraction scene's meshes (Mesh/Grid generator = contraction,
+# crescent): the walls and the crescent's boundary on the shape to
+# round-off at every level, the Q1 area converging at order 2 to the closed
+# forms, the crescent's area the Evans-Fung cell's.
+ifem_add_test(NAME scenes_vessel_mesh SOURCE vessel_mesh.cc COMPONENTS base)
+
 # A deformable cell in simple shear (prm/cell_in_shear.prm; doc/fsi_scenes.md,
 # "A deformable cell in simple shear"): the Taylor deformation D and the
 # inclination over the last quarter of the run against small-deformation
@@ -242,3 +248,16 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
   COMPONENTS fsi PROGRAM scenes_rbc_aggregate LABELS benchmark TIMEOUT 7200
   ARGS ${_aggregate} --rate 3 --min-clusters 3
     --set "Output/Output directory=output-rbc-aggregate-3")
+
+# Normal and sickle cells through a contraction (prm/rbc_contraction.prm,
+# prm/rbc_contraction_sickle.prm; doc/fsi_scenes.md, section 10): every
+# normal cell's centroid passes the throat within the run, and the sickle
+# case's mean flow rate over the last quarter of the run is below half the
+# normal case's (label benchmark, ~15 min). It fails: the ratio is 0.34,
+# but two of the three normal cells jam the taper and have not passed by
+# t = 4 s (doc/fsi_scenes.md, section 10).
+ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
+  COMPONENTS fsi LABELS benchmark TIMEOUT 7200
+  ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_contraction.prm
+    --sickle ${CMAKE_SOURCE_DIR}/prm/rbc_contraction_sickle.prm
+    --set "Output/Write fields=false")
