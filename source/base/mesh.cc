@@ -9,6 +9,8 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold_lib.h>
 
+#include "electrode_box.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -290,6 +292,8 @@ namespace ifem
       }
     else if (params.grid_generator == "evans_fung")
       evans_fung_from_arguments(tria, params.grid_arguments);
+    else if (params.grid_generator == "electrode_box")
+      electrode_box_from_arguments(tria, params.grid_arguments);
     else if (params.grid_generator == "file")
       {
         GridIn<dim> grid_in(tria);
