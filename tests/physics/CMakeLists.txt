@@ -34,3 +34,8 @@ ifem_add_test(NAME physics_surface_potentials_many SOURCE surface_potentials_man
 # The pair term's time per evaluation for 1, 10, 100, 1000 cells, one tree
 # against per pair (doc/benchmarks.md; times decide nothing).
 ifem_add_test(NAME physics_pair_search_benchmark SOURCE pair_search_benchmark.cc COMPONENTS base solid physics LABELS benchmark TIMEOUT 3600)
+# The rod monitors of the nanotube assembly (order parameter, bridging and
+# deposited rods), the electrode_box mesh and the electro-orientation
+# torque (doc/electrokinetics.md, "The nanotube assembly").
+ifem_add_test(NAME physics_rod_monitors SOURCE rod_monitors.cc COMPONENTS base solid physics)
+ifem_add_test(NAME physics_rod_monitors SOURCE rod_monitors.cc COMPONENTS base solid physics MPI 2)
