@@ -242,3 +242,15 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
   COMPONENTS fsi PROGRAM scenes_rbc_aggregate LABELS benchmark TIMEOUT 7200
   ARGS ${_aggregate} --rate 3 --min-clusters 3
     --set "Output/Output directory=output-rbc-aggregate-3")
+# The nanotube assembly (prm/cnt_assembly_rectangular*.prm, the paper's
+# Fig. 26; doc/electrokinetics.md, "The nanotube assembly"): four rigid
+# rods between rectangular pads, AC and then DC, to t = 10 ms: the rods'
+# order parameter against the local field exceeds 0.8 under AC, and more
+# rods lie on an electrode (within 0.3 um of exactly one) under DC than
+# under AC.
+ifem_add_test(NAME scenes_cnt_assembly SOURCE cnt_assembly.cc
+  COMPONENTS fsi LABELS benchmark TIMEOUT 3600
+  ARGS ${CMAKE_SOURCE_DIR}/prm/cnt_assembly_rectangular.prm
+    ${CMAKE_SOURCE_DIR}/prm/cnt_assembly_rectangular_dc.prm
+    --set "Output/Write fields=false"
+    --set "Output/Output directory=output-cnt-assembly")
