@@ -293,7 +293,6 @@ namespace ifem
       }
     else if (params.grid_generator == "evans_fung")
       evans_fung_from_arguments(tria, params.grid_arguments);
-<<<<<<< HEAD
     else if (params.grid_generator == "contraction"
              || params.grid_generator == "crescent")
       {
@@ -304,10 +303,8 @@ namespace ifem
                                      params.grid_generator,
                                      params.grid_arguments);
       }
-=======
     else if (params.grid_generator == "electrode_box")
       electrode_box_from_arguments(tria, params.grid_arguments);
->>>>>>> 22ae6394f8c600bfc8da686cab1531a03380130e
     else if (params.grid_generator == "file")
       {
         GridIn<dim> grid_in(tria);

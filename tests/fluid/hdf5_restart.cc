@@ -23,35 +23,12 @@
 
 #include "../hdf5_files.h"
 #include "../tests.h"
+#include "run_prm.h"
 
 using namespace dealii;
 
-using Overrides = std::vector<std::pair<std::string, std::string>>;
-
-namespace
-{
-  void
-  run_prm(const std::string &prm_file, const Overrides &overrides)
-  {
-    ParameterHandler prm;
-    ifem::declare_top_level_parameters(prm);
-    ifem::fluid::FluidProblem<2>::declare_parameters(prm);
-    ifem::parse_parameters(prm, ifem::read_file(prm_file), prm_file, overrides);
-    ifem::fluid::FluidProblem<2> problem(prm);
-    std::ofstream                log("driver.log", std::ios::app);
-    std::streambuf              *stdout_buffer = std::cout.rdbuf(log.rdbuf());
-    try
-      {
-        problem.run();
-      }
-    catch (...)
-      {
-        std::cout.rdbuf(stdout_buffer);
-        throw;
-      }
-    std::cout.rdbuf(stdout_buffer);
-  }
-} // namespace
+using ifem_tests::Overrides;
+using ifem_tests::run_fluid_prm;
 
 int
 main(int argc, char **argv)
@@ -64,7 +41,7 @@ main(int argc, char **argv)
   const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
   const Overrides    hdf5
     = {{"Output/Output format", "hdf5"}, {"Output/Output directory", "hdf5"}};
-  run_prm(prm, hdf5);
+  run_fluid_prm(prm, hdf5);
   const auto before = ifem_tests::read_xdmf("hdf5/solution.xdmf");
   MPI_Barrier(comm);
   Overrides restart = hdf5;
@@ -72,7 +49,7 @@ main(int argc, char **argv)
                  {{"Time stepping/Time step", "0.05"},
                   {"Time stepping/End time", "0.5"},
                   {"Output/Restart", "true"}});
-  run_prm(prm, restart);
+  run_fluid_prm(prm, restart);
   if (Utilities::MPI::this_mpi_process(comm) != 0)
     return ifem_tests::exit_code();
 

@@ -28,34 +28,14 @@
 #include <iostream>
 
 #include "../tests.h"
+#include "run_prm.h"
 
 using namespace dealii;
 
 using ifem_tests::read_csv;
 
-using Overrides = std::vector<std::pair<std::string, std::string>>;
-
-void
-run_prm(const std::string &prm_file, const Overrides &overrides)
-{
-  ParameterHandler prm;
-  ifem::declare_top_level_parameters(prm);
-  ifem::fluid::FluidProblem<2>::declare_parameters(prm);
-  ifem::parse_parameters(prm, ifem::read_file(prm_file), prm_file, overrides);
-  ifem::fluid::FluidProblem<2> problem(prm);
-  std::ofstream                log("driver.log", std::ios::app);
-  std::streambuf              *stdout_buffer = std::cout.rdbuf(log.rdbuf());
-  try
-    {
-      problem.run();
-    }
-  catch (...)
-    {
-      std::cout.rdbuf(stdout_buffer);
-      throw;
-    }
-  std::cout.rdbuf(stdout_buffer);
-}
+using ifem_tests::Overrides;
+using ifem_tests::run_fluid_prm;
 
 void
 run(const std::string &prm_file, const Overrides &extra)
@@ -70,7 +50,7 @@ run(const std::string &prm_file, const Overrides &extra)
        // tolerance), so bit-for-bit needs a new Jacobian every iteration.
        {"Nonlinear solver/Jacobian reuse", "0"}};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  run_prm(prm_file, overrides);
+  run_fluid_prm(prm_file, overrides);
 }
 
 int
@@ -98,11 +78,11 @@ main(int argc, char **argv)
        {"Output/Restart", "true"}});
 
   // (c) dt 0.1 to t = 0.3, then dt 0.05 to t = 0.5.
-  run_prm(new_dt_prm, {});
-  run_prm(new_dt_prm,
-          {{"Time stepping/Time step", "0.05"},
-           {"Time stepping/End time", "0.5"},
-           {"Output/Restart", "true"}});
+  run_fluid_prm(new_dt_prm, {});
+  run_fluid_prm(new_dt_prm,
+                {{"Time stepping/Time step", "0.05"},
+                 {"Time stepping/End time", "0.5"},
+                 {"Output/Restart", "true"}});
 
   if (root)
     {

@@ -21,12 +21,13 @@
 #include <iostream>
 
 #include "../tests.h"
+#include "run_prm.h"
 
 using namespace dealii;
 
 using ifem_tests::read_csv;
 
-using Overrides = std::vector<std::pair<std::string, std::string>>;
+using ifem_tests::Overrides;
 
 namespace
 {
@@ -40,23 +41,7 @@ namespace
          {"Output/Write fields", "false"},
          {"Nonlinear solver/Jacobian reuse", "0"}};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    ParameterHandler prm;
-    ifem::declare_top_level_parameters(prm);
-    ifem::fluid::FluidProblem<2>::declare_parameters(prm);
-    ifem::parse_parameters(prm, ifem::read_file(prm_file), prm_file, overrides);
-    ifem::fluid::FluidProblem<2> problem(prm);
-    std::ofstream                log("driver.log", std::ios::app);
-    std::streambuf              *stdout_buffer = std::cout.rdbuf(log.rdbuf());
-    try
-      {
-        problem.run();
-      }
-    catch (...)
-      {
-        std::cout.rdbuf(stdout_buffer);
-        throw;
-      }
-    std::cout.rdbuf(stdout_buffer);
+    ifem_tests::run_fluid_prm(prm_file, overrides);
   }
 
   void
