@@ -34,8 +34,11 @@ namespace ifem
     prm.declare_entry("Grid generator",
                       default_generator,
                       Patterns::Anything(),
-                      "A deal.II GridGenerator function name, or 'file' "
-                      "to read the gmsh file of 'Mesh file'.");
+                      "A deal.II GridGenerator function name, one of "
+                      "ifem's (dfg_3d_channel, turek_hron_channel, "
+                      "evans_fung, contraction, crescent, electrode_box: "
+                      "include/ifem/base/mesh.h), or 'file' to read the "
+                      "gmsh file of 'Mesh file'.");
     prm.declare_entry("Grid arguments",
                       default_arguments,
                       Patterns::Anything(),
