@@ -139,9 +139,9 @@ ifem_add_test(NAME fluid_resolve SOURCE resolve.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_resolve SOURCE resolve.cc COMPONENTS base fluid MPI 2)
 # Linear solver/Preconditioner = block: the same solution as the direct
 # solver (1 and 2 ranks), and FGMRES iterations per Newton step that grow
-# by at most 1.3x per refinement (cavity Re 100, steady and BDF2). The BDF2
-# check does not hold yet (1.5x, doc/benchmarks.md "Preconditioners"); it
-# is the longer one and has the benchmark label.
+# by at most 1.3x per refinement over 32^2, 64^2, 128^2 (cavity Re 100,
+# steady and three BDF2 steps), and (BDF2) by at most 2x over dt = 0.001 -
+# 0.1 (doc/fluid.md, "Block preconditioner").
 ifem_add_test(NAME fluid_block_preconditioner SOURCE block_preconditioner.cc COMPONENTS base fluid ARGS solution)
 ifem_add_test(NAME fluid_block_preconditioner SOURCE block_preconditioner.cc COMPONENTS base fluid MPI 2 ARGS solution)
 ifem_add_test(NAME fluid_block_preconditioner_iterations SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations steady)
