@@ -696,6 +696,12 @@ namespace ifem
       const double cells_time = assembly_timer.wall_time();
       if (coupling_term)
         assemble_coupling_term(evaluation_point, assemble_matrix);
+      else if (assemble_matrix)
+        {
+          low_rank_u.clear();
+          low_rank_v.clear();
+          low_rank_z.clear();
+        }
 
       if (assemble_matrix)
         system_matrix.compress(VectorOperation::add);

@@ -214,6 +214,8 @@ namespace ifem
       coupling_state = owned_point;
       std::vector<CouplingBlock> blocks;
       coupling_term->blocks(coupling_state, assemble_matrix, blocks);
+      if (assemble_matrix)
+        assemble_low_rank(blocks);
       FullMatrix<double> minus_jacobian;
       for (const auto &b : blocks)
         {
@@ -243,6 +245,76 @@ namespace ifem
         }
     }
 
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble_low_rank(
+      const std::vector<CouplingBlock> &blocks)
+    {
+      // Global columns: this rank's blocks' columns after those of the
+      // ranks before it, so that every rank holds every column.
+      unsigned int n_local = 0;
+      for (const auto &b : blocks)
+        {
+          AssertThrow(b.low_rank_u.n() == b.low_rank_v.n()
+                        && (b.low_rank_u.n() == 0
+                            || (b.low_rank_u.m() == b.dofs.size()
+                                && b.low_rank_v.m() == b.dofs.size())),
+                      ExcMessage("CouplingBlock: low_rank_u and low_rank_v "
+                                 "are not both dofs x r"));
+          n_local += b.low_rank_u.n();
+        }
+      const auto   counts = Utilities::MPI::all_gather(comm, n_local);
+      unsigned int offset = 0, n_total = 0;
+      for (unsigned int r = 0; r < counts.size(); ++r)
+        {
+          if (r == Utilities::MPI::this_mpi_process(comm))
+            offset = n_total;
+          n_total += counts[r];
+        }
+      low_rank_z.clear();
+      low_rank_u.resize(n_total);
+      low_rank_v.resize(n_total);
+      for (unsigned int c = 0; c < n_total; ++c)
+        {
+          low_rank_u[c].reinit(owned_dofs, comm);
+          low_rank_v[c].reinit(owned_dofs, comm);
+        }
+      // The Newton matrix gets minus d force / d u: -U V^T, condensed as
+      // C^T (-U) (C^T V)^T with C the zero constraints' expansion.
+      Vector<double> column;
+      for (const auto &b : blocks)
+        for (unsigned int k = 0; k < b.low_rank_u.n(); ++k, ++offset)
+          {
+            column.reinit(b.dofs.size());
+            for (unsigned int i = 0; i < b.dofs.size(); ++i)
+              column(i) = -b.low_rank_u(i, k);
+            coupling_constraints.distribute_local_to_global(column,
+                                                            b.dofs,
+                                                            low_rank_u[offset]);
+            for (unsigned int i = 0; i < b.dofs.size(); ++i)
+              column(i) = b.low_rank_v(i, k);
+            coupling_constraints.distribute_local_to_global(column,
+                                                            b.dofs,
+                                                            low_rank_v[offset]);
+          }
+      for (unsigned int c = 0; c < n_total; ++c)
+        {
+          low_rank_u[c].compress(VectorOperation::add);
+          low_rank_v[c].compress(VectorOperation::add);
+        }
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::jacobian_vmult(
+      TrilinosWrappers::MPI::Vector       &dst,
+      const TrilinosWrappers::MPI::Vector &src) const
+    {
+      system_matrix.vmult(dst, src);
+      for (unsigned int c = 0; c < low_rank_u.size(); ++c)
+        dst.add(low_rank_v[c] * src, low_rank_u[c]);
+    }
+
 #define IFEM_INSTANTIATE(dim)                                                 \
   template void NavierStokes<dim>::make_sparsity_pattern();                   \
   template void NavierStokes<dim>::set_coupling_term(                         \
@@ -252,7 +324,12 @@ namespace ifem
   template void NavierStokes<dim>::update_coupling_sparsity();                \
   template void NavierStokes<dim>::assemble_coupling_term(                    \
     const TrilinosWrappers::MPI::Vector &,                                    \
-    const bool);
+    const bool);                                                              \
+  template void NavierStokes<dim>::assemble_low_rank(                         \
+    const std::vector<CouplingBlock> &);                                      \
+  template void NavierStokes<dim>::jacobian_vmult(                            \
+    TrilinosWrappers::MPI::Vector &,                                          \
+    const TrilinosWrappers::MPI::Vector &) const;
 
     IFEM_INSTANTIATE(2)
     IFEM_INSTANTIATE(3)

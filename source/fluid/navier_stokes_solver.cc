@@ -51,7 +51,62 @@ namespace ifem
               "iterations or a smaller time step.";
         throw SolverFailure(os.str());
       }
+
+      /**
+       * The Newton matrix of the Krylov solvers: the sparse matrix plus a
+       * coupling term's low-rank part, sum_c u_c v_c^T (the preconditioner
+       * is built from the sparse matrix alone: the r modes cost GMRES a few
+       * iterations).
+       */
+      struct LowRankOperator
+      {
+        const TrilinosWrappers::SparseMatrix             &matrix;
+        const std::vector<TrilinosWrappers::MPI::Vector> &u;
+        const std::vector<TrilinosWrappers::MPI::Vector> &v;
+
+        void
+        vmult(TrilinosWrappers::MPI::Vector       &dst,
+              const TrilinosWrappers::MPI::Vector &src) const
+        {
+          matrix.vmult(dst, src);
+          for (unsigned int c = 0; c < u.size(); ++c)
+            dst.add(v[c] * src, u[c]);
+        }
+      };
     } // namespace
+
+    template <int dim>
+    void
+    NavierStokes<dim>::apply_woodbury(TrilinosWrappers::MPI::Vector &update,
+                                      const bool new_factorization)
+    {
+      // (A + U V^T)^-1 b = y - Z (1 + V^T Z)^-1 V^T y with y = A^-1 b and
+      // Z = A^-1 U, Z and the capacitance's inverse kept with the
+      // factorization
+      const unsigned int r = low_rank_u.size();
+      if (new_factorization || low_rank_z.size() != r)
+        {
+          low_rank_z.resize(r);
+          for (unsigned int c = 0; c < r; ++c)
+            {
+              low_rank_z[c].reinit(owned_dofs, comm);
+              direct_solver->solve(low_rank_z[c], low_rank_u[c]);
+            }
+          FullMatrix<double> capacitance(r, r);
+          for (unsigned int i = 0; i < r; ++i)
+            for (unsigned int j = 0; j < r; ++j)
+              capacitance(i, j)
+                = (i == j ? 1. : 0.) + low_rank_v[i] * low_rank_z[j];
+          low_rank_capacitance.reinit(r, r);
+          low_rank_capacitance.invert(capacitance);
+        }
+      Vector<double> t(r), s(r);
+      for (unsigned int i = 0; i < r; ++i)
+        t(i) = low_rank_v[i] * update;
+      low_rank_capacitance.vmult(s, t);
+      for (unsigned int c = 0; c < r; ++c)
+        update.add(-s(c), low_rank_z[c]);
+    }
 
     template <int dim>
     unsigned int
@@ -66,7 +121,8 @@ namespace ifem
         {
           // The factorization is kept, so that a reused Jacobian costs
           // only the forward and backward substitution.
-          if (new_matrix || !direct_solver)
+          const bool factorize = new_matrix || !direct_solver;
+          if (factorize)
             {
               direct_solver.reset();
               direct_control = std::make_unique<SolverControl>(1, 0);
@@ -86,6 +142,8 @@ namespace ifem
             }
           Timer substitution;
           direct_solver->solve(update, rhs);
+          if (!low_rank_u.empty())
+            apply_woodbury(update, factorize);
           if (params.verbose)
             pcout << "    direct: solve " << substitution.wall_time() << " s"
                   << std::endl;
@@ -122,7 +180,12 @@ namespace ifem
               AdditionalData(params.gmres_restart));
           try
             {
-              fgmres.solve(system_matrix, update, rhs, *block_preconditioner);
+              fgmres.solve(LowRankOperator{system_matrix,
+                                           low_rank_u,
+                                           low_rank_v},
+                           update,
+                           rhs,
+                           *block_preconditioner);
             }
           catch (const SolverControl::NoConvergence &)
             {
@@ -164,7 +227,10 @@ namespace ifem
         }
       try
         {
-          gmres.solve(system_matrix, update, rhs, *preconditioner);
+          gmres.solve(LowRankOperator{system_matrix, low_rank_u, low_rank_v},
+                      update,
+                      rhs,
+                      *preconditioner);
         }
       catch (const SolverControl::NoConvergence &)
         {
@@ -501,6 +567,9 @@ namespace ifem
     }
 
 #define IFEM_INSTANTIATE(dim)                                                   \
+  template void NavierStokes<dim>::apply_woodbury(                              \
+    TrilinosWrappers::MPI::Vector &,                                            \
+    const bool);                                                                \
   template unsigned int NavierStokes<dim>::solve_linear(                        \
     TrilinosWrappers::MPI::Vector &,                                            \
     const TrilinosWrappers::MPI::Vector &,                                      \

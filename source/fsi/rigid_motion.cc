@@ -187,6 +187,19 @@ namespace ifem
           e.dofs.push_back(p.first);
         }
       const unsigned int n = e.dofs.size();
+      e.node_weights.resize(x.size());
+      e.k.resize(x.size());
+      for (unsigned int a = 0; a < x.size(); ++a)
+        {
+          e.k[a] = kappa * w[a];
+          for (const auto &p : weights[a])
+            {
+              std::array<unsigned int, dim> local;
+              for (unsigned int d = 0; d < dim; ++d)
+                local[d] = column[p.first[d]];
+              e.node_weights[a].emplace_back(local, p.second);
+            }
+        }
 
       // G = Phi^T W Phi is diagonal in the modes about the centroid up to
       // the 3d inertia block
@@ -212,29 +225,19 @@ namespace ifem
       FullMatrix<double> G_inv(n_modes, n_modes);
       G_inv.invert(G);
 
-      // A = I^T W I and C = I^T W Phi
-      FullMatrix<double> A(n, n), C(n, n_modes);
+      // the low-rank part kappa C G^-1 C^T with C = I^T W Phi
+      e.modes_v.reinit(n, n_modes);
       for (unsigned int a = 0; a < x.size(); ++a)
         {
           const Tensor<1, dim> r = x[a] - Point<dim>(c);
-          for (unsigned int d = 0; d < dim; ++d)
-            for (const auto &p : weights[a])
-              {
-                const unsigned int j  = column[p.first[d]];
-                const double       wj = w[a] * p.second;
-                for (const auto &q : weights[a])
-                  A(j, column[q.first[d]]) += wj * q.second;
-                for (unsigned int m = 0; m < n_modes; ++m)
-                  C(j, m) += wj * mode_value<dim>(m, r, d);
-              }
+          for (const auto &[local, phi] : e.node_weights[a])
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int m = 0; m < n_modes; ++m)
+                e.modes_v(local[d], m) += w[a] * phi * mode_value<dim>(m, r, d);
         }
-      // -kappa (A - C G^-1 C^T)
-      FullMatrix<double> CG(n, n_modes);
-      C.mmult(CG, G_inv);
-      e.jacobian = A;
-      CG.mTmult(A, C); // A = C G^-1 C^T
-      e.jacobian.add(-1., A);
-      e.jacobian *= -kappa;
+      e.modes_u.reinit(n, n_modes);
+      e.modes_v.mmult(e.modes_u, G_inv);
+      e.modes_u *= kappa;
       if (kT > 0)
         {
           // eta_a = sqrt(2 kT k_a / dt) xi_a, then (1 - P^T) eta = eta - W
@@ -265,12 +268,23 @@ namespace ifem
                   double f = eta[a][d];
                   for (unsigned int m = 0; m < n_modes; ++m)
                     f -= w[a] * mode_value<dim>(m, r, d) * gamma(m);
-                  for (const auto &p : weights[a])
-                    e.fluctuation(column[p.first[d]]) += p.second * f;
+                  for (const auto &[local, phi] : e.node_weights[a])
+                    e.fluctuation(local[d]) += phi * f;
                 }
             }
         }
       entries.push_back(std::move(e));
+    }
+
+    template <int dim>
+    std::vector<types::global_dof_index>
+    RigidConstraint<dim>::Entry::node_dofs(const unsigned int a,
+                                           const unsigned int d) const
+    {
+      std::vector<types::global_dof_index> g;
+      for (const auto &[local, phi] : node_weights[a])
+        g.push_back(dofs[local[d]]);
+      return g;
     }
 
     template <int dim>
@@ -280,7 +294,9 @@ namespace ifem
       std::vector<std::vector<types::global_dof_index>> groups;
       if (is_root)
         for (const auto &e : entries)
-          groups.push_back(e.dofs);
+          for (unsigned int a = 0; a < e.node_weights.size(); ++a)
+            for (unsigned int d = 0; d < dim; ++d)
+              groups.push_back(e.node_dofs(a, d));
       return groups;
     }
 
@@ -294,18 +310,50 @@ namespace ifem
         return;
       for (const auto &e : entries)
         {
+          // F = -sum_a k_a I_a^T I_a u + kappa C G^-1 C^T u (+ fluctuation)
           fluid::CouplingBlock b;
           b.dofs = e.dofs;
           Vector<double> u_e(e.dofs.size());
           for (unsigned int k = 0; k < e.dofs.size(); ++k)
             u_e(k) = u(e.dofs[k]);
           b.force.reinit(e.dofs.size());
-          e.jacobian.vmult(b.force, u_e);
+          for (unsigned int a = 0; a < e.node_weights.size(); ++a)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                double v = 0;
+                for (const auto &[local, phi] : e.node_weights[a])
+                  v += phi * u_e(local[d]);
+                for (const auto &[local, phi] : e.node_weights[a])
+                  b.force(local[d]) -= e.k[a] * phi * v;
+              }
+          Vector<double> moments(e.modes_v.n());
+          e.modes_v.Tvmult(moments, u_e);
+          e.modes_u.vmult_add(b.force, moments);
           if (e.fluctuation.size() > 0)
             b.force += e.fluctuation;
           if (jacobian)
-            b.jacobian = e.jacobian;
+            {
+              b.low_rank_u = e.modes_u;
+              b.low_rank_v = e.modes_v;
+            }
           out.push_back(std::move(b));
+          if (!jacobian)
+            continue;
+          // the sparse part, one block per node and component: -k_a phi_p
+          // phi_q
+          for (unsigned int a = 0; a < e.node_weights.size(); ++a)
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const auto          &nw = e.node_weights[a];
+                fluid::CouplingBlock node;
+                node.dofs = e.node_dofs(a, d);
+                node.force.reinit(nw.size());
+                node.jacobian.reinit(nw.size(), nw.size());
+                for (unsigned int p = 0; p < nw.size(); ++p)
+                  for (unsigned int q = 0; q < nw.size(); ++q)
+                    node.jacobian(p, q) = -e.k[a] * nw[p].second * nw[q].second;
+                out.push_back(std::move(node));
+              }
         }
     }
 

@@ -11,7 +11,11 @@
 // shrinks); (c) the printed values are the same on 1 and 2 ranks (one
 // .output); (d) with a Jacobian of the wrong sign the line search does not
 // accept an increase of the residual: Newton stops with a SolverFailure
-// naming it (`Nonlinear solver/Line search`).
+// naming it (`Nonlinear solver/Line search`); (e) the same term with its
+// Jacobian split into a diagonal and the rank-one mean part
+// (CouplingBlock::low_rank_u/v, on groups of single DoFs, so that the
+// pattern holds no group pairs) passes (a) and gives (b)'s solution with
+// the direct solver (Woodbury) and with GMRES.
 #include <ifem/base/exceptions.h>
 #include <ifem/fluid/navier_stokes.h>
 
@@ -20,6 +24,7 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/trilinos_solver.h>
 
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -80,7 +85,10 @@ namespace
 
   // F_i = -k d_i - c d_i^3, d_i = u_i - mean_g(u), on each group g; block
   // g is returned by rank g mod n_ranks; coupling_groups() returns on each
-  // rank only the groups of its blocks (the fluid gathers them).
+  // rank only the groups of its blocks (the fluid gathers them). With
+  // low_rank, d F_a / d u_e = -s_a delta_ae + s_a / n (s_a = k + 3 c d_a^2)
+  // is returned as 1 x 1 diagonal blocks on single-DoF groups plus the
+  // rank-one part U V^T, U = s / n, V = (1, ..., 1).
   template <int dim>
   class GroupSpring : public CouplingTerm<dim>
   {
@@ -88,11 +96,13 @@ namespace
     GroupSpring(const std::vector<std::vector<types::global_dof_index>> &g,
                 const double                                             k,
                 const double                                             c,
-                const bool wrong_sign = false)
+                const bool wrong_sign = false,
+                const bool low_rank   = false)
         : groups(g)
         , k(k)
         , c(c)
         , sign(wrong_sign ? -1. : 1.)
+        , low_rank(low_rank)
         , rank(Utilities::MPI::this_mpi_process(MPI_COMM_WORLD))
         , n_ranks(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD))
     {}
@@ -103,7 +113,13 @@ namespace
       std::vector<std::vector<types::global_dof_index>> mine;
       for (unsigned int g = 0; g < groups.size(); ++g)
         if (g % n_ranks == rank)
-          mine.push_back(groups[g]);
+          {
+            if (low_rank)
+              for (const auto i : groups[g])
+                mine.push_back({i});
+            else
+              mine.push_back(groups[g]);
+          }
       return mine;
     }
 
@@ -123,16 +139,32 @@ namespace
             CouplingBlock b;
             b.dofs = dofs;
             b.force.reinit(n);
-            if (jacobian)
+            if (jacobian && !low_rank)
               b.jacobian.reinit(n, n);
+            if (jacobian && low_rank)
+              {
+                b.low_rank_u.reinit(n, 1);
+                b.low_rank_v.reinit(n, 1);
+              }
             for (unsigned int a = 0; a < n; ++a)
               {
                 const double d = u[dofs[a]] - mean;
+                const double s = sign * (k + 3. * c * d * d);
                 b.force(a)     = -k * d - c * d * d * d;
-                if (jacobian)
+                if (jacobian && !low_rank)
                   for (unsigned int e = 0; e < n; ++e)
-                    b.jacobian(a, e) = -sign * (k + 3. * c * d * d)
-                                       * ((a == e ? 1. : 0.) - 1. / n);
+                    b.jacobian(a, e) = -s * ((a == e ? 1. : 0.) - 1. / n);
+                if (jacobian && low_rank)
+                  {
+                    b.low_rank_u(a, 0) = s / n;
+                    b.low_rank_v(a, 0) = 1.;
+                    CouplingBlock diagonal;
+                    diagonal.dofs = {dofs[a]};
+                    diagonal.force.reinit(1);
+                    diagonal.jacobian.reinit(1, 1);
+                    diagonal.jacobian(0, 0) = -s;
+                    out.push_back(diagonal);
+                  }
               }
             out.push_back(b);
           }
@@ -141,6 +173,7 @@ namespace
   private:
     const std::vector<std::vector<types::global_dof_index>> groups;
     const double                                            k, c, sign;
+    const bool                                              low_rank;
     const unsigned int                                      rank, n_ranks;
   };
 
@@ -219,7 +252,7 @@ namespace
   // rows, at a random state, with the term on and tau frozen.
   template <int dim>
   double
-  fd_mismatch()
+  fd_mismatch(const bool low_rank = false)
   {
     const MPI_Comm    comm = MPI_COMM_WORLD;
     NavierStokes<dim> ns(comm, make_parameters<dim>());
@@ -228,7 +261,9 @@ namespace
     ns.set_coupling_term(std::make_shared<GroupSpring<dim>>(
       find_groups<dim>(ns, group_points<dim>()),
       3.,
-      20.));
+      20.,
+      false,
+      low_rank));
 
     const IndexSet &owned    = ns.locally_owned_dofs();
     const IndexSet &relevant = ns.locally_relevant_dofs();
@@ -250,20 +285,26 @@ namespace
     const TrilinosWrappers::MPI::Vector u
       = random_vector(ns.get_constraints(), 1);
     ns.assemble(u, true, &u);
-    TrilinosWrappers::SparseMatrix J;
-    J.copy_from(ns.get_system_matrix());
-
-    const double eps     = 1e-6;
-    double       max_rel = 0;
+    // J w (sparse matrix and low-rank part) of every trial before the
+    // residual-only assemblies below
+    std::vector<TrilinosWrappers::MPI::Vector> directions, products;
     for (unsigned int trial = 0; trial < 3; ++trial)
       {
         // (a named ghosted vector: a move assignment would take its layout)
         const TrilinosWrappers::MPI::Vector w_ghosted
           = random_vector(ns.get_zero_constraints(), 2 + trial);
-        TrilinosWrappers::MPI::Vector w(owned, comm);
-        w = w_ghosted;
-        TrilinosWrappers::MPI::Vector Jw(owned, comm);
-        J.vmult(Jw, w);
+        directions.emplace_back(owned, comm);
+        directions.back() = w_ghosted;
+        products.emplace_back(owned, comm);
+        ns.jacobian_vmult(products.back(), directions.back());
+      }
+
+    const double eps     = 1e-6;
+    double       max_rel = 0;
+    for (unsigned int trial = 0; trial < 3; ++trial)
+      {
+        const TrilinosWrappers::MPI::Vector &w  = directions[trial];
+        TrilinosWrappers::MPI::Vector       &Jw = products[trial];
 
         TrilinosWrappers::MPI::Vector up(owned, comm);
         up = u;
@@ -439,6 +480,64 @@ namespace
                             plain_spread,
                             1e-9);
   }
+  // (e) The low-rank form against the dense one in 2d, with the direct
+  // solver and with GMRES (ILU).
+  void
+  low_rank_steady()
+  {
+    constexpr int  dim  = 2;
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
+    for (const bool gmres : {false, true})
+      {
+        auto params = make_parameters<dim>();
+        if (gmres)
+          {
+            params.linear_solver  = NavierStokesParameters::LinearSolver::gmres;
+            params.preconditioner = NavierStokesParameters::Preconditioner::ilu;
+            params.linear_tolerance = 1e-12;
+          }
+        NavierStokes<dim> ns(comm, params);
+        ns.make_mesh();
+        ns.setup();
+        const auto groups = find_groups<dim>(ns, group_points<dim>());
+        std::array<TrilinosWrappers::MPI::Vector, 2> u;
+        std::array<unsigned int, 2>                  newton{{0, 0}};
+        std::array<double, 2>                        nnz{{0, 0}};
+        for (const bool low_rank : {false, true})
+          {
+            ns.set_initial_condition(Functions::ZeroFunction<dim>(dim + 1));
+            ns.set_coupling_term(std::make_shared<GroupSpring<dim>>(groups,
+                                                                    30.,
+                                                                    300.,
+                                                                    false,
+                                                                    low_rank));
+            newton[low_rank] = ns.solve_steady().newton_iterations;
+            nnz[low_rank]    = ns.get_system_matrix().n_nonzero_elements();
+            u[low_rank].reinit(ns.locally_owned_dofs(), comm);
+            u[low_rank] = ns.get_solution();
+          }
+        TrilinosWrappers::MPI::Vector diff = u[1];
+        diff -= u[0];
+        const double      difference = diff.linfty_norm() / u[0].linfty_norm();
+        const std::string solver     = gmres ? "GMRES" : "direct";
+        if (root)
+          std::cout << "2d steady, " << solver << ": Newton iterations dense "
+                    << newton[0] << ", low-rank " << newton[1] << std::endl;
+        if (root)
+          std::cerr << solver << ": |u_low-rank - u_dense| / |u| " << difference
+                    << ", nnz " << std::setprecision(8) << nnz[0] << " -> "
+                    << nnz[1] << std::endl;
+        ifem_tests::check(solver
+                            + ": the low-rank form's solution = the "
+                              "dense form's",
+                          difference < (gmres ? 1e-8 : 1e-10));
+        ifem_tests::check(solver
+                            + ": the low-rank form's pattern is "
+                              "smaller",
+                          nnz[1] < nnz[0]);
+      }
+  }
 } // namespace
 
 int
@@ -454,6 +553,17 @@ main(int argc, char **argv)
               << (fd3 < 1e-6 ? "< 1e-6" : std::to_string(fd3)) << std::endl;
   ifem_tests::check("2d: Jacobian with the term = FD", fd2 < 1e-6);
   ifem_tests::check("3d: Jacobian with the term = FD", fd3 < 1e-6);
+  const double fd2_low = fd_mismatch<2>(true);
+  const double fd3_low = fd_mismatch<3>(true);
+  if (root)
+    std::cout << "the same with the low-rank form: 2d "
+              << (fd2_low < 1e-6 ? "< 1e-6" : std::to_string(fd2_low))
+              << ", 3d "
+              << (fd3_low < 1e-6 ? "< 1e-6" : std::to_string(fd3_low))
+              << std::endl;
+  ifem_tests::check("2d: low-rank Jacobian with the term = FD", fd2_low < 1e-6);
+  ifem_tests::check("3d: low-rank Jacobian with the term = FD", fd3_low < 1e-6);
   steady();
+  low_rank_steady();
   return ifem_tests::exit_code();
 }

@@ -164,7 +164,10 @@ subsection Nonlinear solver
   set Max iterations = 10
 )"
       << (dim == 3
+            // the sphere moves a tiny fraction of a cell per step: the
+            // Jacobian and its factorization serve over many steps
             ? "  set Relative tolerance = 1e-8\n  set Jacobian reuse = 0.5\n"
+              "  set Jacobian reuse over coupling = true\n"
             : "")
       << R"(end
 subsection Linear solver

@@ -11,7 +11,10 @@
 //     |C|_F^2) / N for Gaussian samples (a factor 1.1 on the covariance
 //     moves the trace by tens of standard errors; a force without the
 //     projection 1 - P^T fails the first check);
-//   - the same seed gives the same force, k_B T = 0 gives none.
+//   - the same seed gives the same force, k_B T = 0 gives none;
+//   - J, assembled from the per-node sparse blocks and the low-rank rigid
+//     part of blocks(), is symmetric and has the rigid fields as its null
+//     space (1e-12).
 #include <ifem/coupling/transfer.h>
 #include <ifem/fsi/rigid_motion.h>
 
@@ -29,6 +32,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <random>
 
 #include "../tests.h"
@@ -72,13 +76,27 @@ namespace
       rc.add_solid(transfer, x, w, kappa, temperature, dt, {seed, 11u});
       std::vector<ifem::fluid::CouplingBlock> out;
       rc.blocks(u, true, out);
-      return out.at(0);
+      return out;
     };
 
-    // the rigid fields on the block's DoFs
-    const auto                                    first = draw(kT, 0);
-    const auto                                   &dofs  = first.dofs;
-    const unsigned int                            n     = dofs.size();
+    // the rigid fields on the first block's DoFs (all of the solid's)
+    const auto         blocks = draw(kT, 0);
+    const auto        &first  = blocks.at(0);
+    const auto        &dofs   = first.dofs;
+    const unsigned int n      = dofs.size();
+    // J = U V^T + the per-node blocks
+    FullMatrix<double> J(n, n);
+    first.low_rank_u.mTmult(J, first.low_rank_v);
+    {
+      std::map<types::global_dof_index, unsigned int> local;
+      for (unsigned int k = 0; k < n; ++k)
+        local[dofs[k]] = k;
+      for (unsigned int b = 1; b < blocks.size(); ++b)
+        for (unsigned int i = 0; i < blocks[b].dofs.size(); ++i)
+          for (unsigned int j = 0; j < blocks[b].dofs.size(); ++j)
+            J(local.at(blocks[b].dofs[i]), local.at(blocks[b].dofs[j]))
+              += blocks[b].jacobian(i, j);
+    }
     std::map<types::global_dof_index, Point<dim>> support;
     DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dh, support);
     std::vector<unsigned int> component(dh.n_dofs());
@@ -124,9 +142,27 @@ namespace
         rigid.push_back(v);
       }
 
+    double asymmetry = 0, null_part = 0;
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        asymmetry = std::max(asymmetry, std::abs(J(i, j) - J(j, i)));
+    for (const auto &v : rigid)
+      {
+        Vector<double> Jv(n);
+        J.vmult(Jv, v);
+        null_part = std::max(null_part, Jv.l2_norm() / v.l2_norm());
+      }
+    asymmetry /= J.linfty_norm();
+    null_part /= J.frobenius_norm();
+    std::cout << dim << "d: Jacobian asymmetry " << asymmetry
+              << ", |J v_rigid| / |J| |v_rigid| " << null_part << std::endl;
+    ifem_tests::check("the Jacobian is symmetric", asymmetry < 1e-12);
+    ifem_tests::check("the rigid fields are the Jacobian's null space",
+                      null_part < 1e-12);
+
     // -J: the expected covariance per 2 k_B T / dt
     FullMatrix<double> C(n, n);
-    C.add(-2 * kT / dt, first.jacobian);
+    C.add(-2 * kT / dt, J);
     double trace = 0, frobenius = 0;
     for (unsigned int i = 0; i < n; ++i)
       {
@@ -139,7 +175,7 @@ namespace
     double             worst_rigid = 0, trace_sum = 0, trace_sq = 0;
     for (unsigned int k = 0; k < n_draws; ++k)
       {
-        const auto b = draw(kT, k);
+        const auto b = draw(kT, k).at(0);
         for (const auto &v : rigid)
           worst_rigid
             = std::max(worst_rigid,
@@ -171,7 +207,7 @@ namespace
     ifem_tests::check_close("trace of the covariance", t_mean, trace, 4 * t_se);
     ifem_tests::check("Frobenius misfit", misfit < 1.3 * expected_misfit);
 
-    const auto     again = draw(kT, 0), cold = draw(0., 0);
+    const auto     again = draw(kT, 0).at(0), cold = draw(0., 0).at(0);
     Vector<double> diff = again.force;
     diff -= first.force;
     ifem_tests::check("the same seed, the same force", diff.l2_norm() == 0.);

@@ -71,6 +71,21 @@ namespace ifem
       /** d force_i / d u_j (dofs.size() x dofs.size()); may be empty (then
           the block adds its force only). */
       FullMatrix<double> jacobian;
+      /**
+       * A low-rank part of d force / d u: U V^T with @p low_rank_u and
+       * @p low_rank_v of dofs.size() x r (both empty: none). It does not
+       * enter the sparsity pattern, so a block with only a low-rank part
+       * (and @p jacobian empty) needs no group of its own: the coupling
+       * groups must cover its DoFs, not its pairs. The fluid's linear
+       * solver applies it: by the Sherman-Morrison-Woodbury formula with
+       * the direct solver (r extra substitutions per factorization), in
+       * the operator of the Krylov solvers (the preconditioner sees only
+       * the sparse matrix). For a term whose Jacobian is a sparse part
+       * plus a few dense modes, such as the rigidity constraint's rigid
+       * projection (6 modes per solid), the pattern stays sparse.
+       */
+      FullMatrix<double> low_rank_u;
+      FullMatrix<double> low_rank_v;
     };
 
     /**
@@ -93,8 +108,9 @@ namespace ifem
        * sparsity pattern. Called collectively on every rank by
        * NavierStokes::set_coupling_term() and update_coupling_sparsity();
        * each rank may return any subset (the fluid gathers them, so the
-       * union over the ranks counts). A block of blocks() must lie inside
-       * one group.
+       * union over the ranks counts). The jacobian of a block of blocks()
+       * must lie inside one group; a block with a force or a low-rank part
+       * only needs its DoFs to lie in groups.
        */
       virtual std::vector<std::vector<types::global_dof_index>>
       coupling_groups() const = 0;
@@ -428,8 +444,17 @@ namespace ifem
                const bool                           assemble_matrix,
                const TrilinosWrappers::MPI::Vector *stabilization_point
                = nullptr);
+      /** The assembled sparse Newton matrix; a coupling term's low-rank
+          part (CouplingBlock::low_rank_u) is not in it: jacobian_vmult()
+          applies both. */
       const TrilinosWrappers::SparseMatrix &
       get_system_matrix() const;
+      /** @p dst = J @p src with the last assembled Newton matrix J: the
+          sparse matrix plus the coupling term's low-rank part (owned
+          vectors). */
+      void
+      jacobian_vmult(TrilinosWrappers::MPI::Vector       &dst,
+                     const TrilinosWrappers::MPI::Vector &src) const;
       const TrilinosWrappers::MPI::Vector &
       get_system_rhs() const;
       /** Sets the BDF coefficients (a_0, a_1, a_2) and dt used by
@@ -473,6 +498,10 @@ namespace ifem
       assemble_coupling_term(
         const TrilinosWrappers::MPI::Vector &evaluation_point,
         const bool                           assemble_matrix);
+      /** The blocks' low-rank parts, condensed into low_rank_u and
+          low_rank_v (collective); called with every assembled matrix. */
+      void
+      assemble_low_rank(const std::vector<CouplingBlock> &blocks);
       /** The name of the current time step in messages. */
       std::string
       time_step_name() const;
@@ -525,6 +554,12 @@ namespace ifem
       /** Solves system_matrix update = rhs; with @p new_matrix the
           factorization or preconditioner is rebuilt, otherwise the last
           one is used again. */
+      /** With a low-rank part and the direct solver: turns @p update =
+          A^-1 b of the factorization into (A + U V^T)^-1 b (Woodbury),
+          computing Z and the capacitance after a @p new_factorization. */
+      void
+      apply_woodbury(TrilinosWrappers::MPI::Vector &update,
+                     const bool                     new_factorization);
       unsigned int
       solve_linear(TrilinosWrappers::MPI::Vector       &update,
                    const TrilinosWrappers::MPI::Vector &rhs,
@@ -586,8 +621,18 @@ namespace ifem
       std::shared_ptr<CouplingTerm<dim>> coupling_term;
       AffineConstraints<double>          coupling_constraints;
       TrilinosWrappers::MPI::Vector      coupling_state;
-      TrilinosWrappers::MPI::Vector      extra_mass; // owned, velocity entries
-      bool                               has_extra_mass = false;
+      /** The low-rank part of the Newton matrix, condensed: J = system_matrix
+          + sum_c low_rank_u[c] low_rank_v[c]^T (owned vectors; empty:
+          none), rebuilt with every assembled matrix. */
+      std::vector<TrilinosWrappers::MPI::Vector> low_rank_u;
+      std::vector<TrilinosWrappers::MPI::Vector> low_rank_v;
+      /** With the direct solver, for the Woodbury formula: Z = A^-1 U of
+          the kept factorization and the inverse of the capacitance 1 + V^T
+          Z (r x r, the same on every rank). */
+      std::vector<TrilinosWrappers::MPI::Vector> low_rank_z;
+      FullMatrix<double>                         low_rank_capacitance;
+      TrilinosWrappers::MPI::Vector extra_mass; // owned, velocity entries
+      bool                          has_extra_mass = false;
 
       /** Ghosted: the values of set_boundary_velocity() (size 0: none). */
       TrilinosWrappers::MPI::Vector boundary_velocity;

@@ -94,8 +94,13 @@ namespace ifem
      * under the solid towards a rigid motion, and has no net force and no
      * torque (with a kernel that reproduces linear fields), so it leaves
      * the solid's momentum to the other forces. F is linear in u; its
-     * Jacobian -S^T K (1 - P) I is one dense block per solid on the fluid
-     * DoFs its nodes' kernels touch, computed once in add_solid().
+     * Jacobian -S^T K I + S^T K P I is a sparse part, one small block per
+     * node on the DoFs of its kernel, plus the rigid modes' part of rank
+     * dim + rotations per solid, kappa C G^-1 C^T with C = I^T W Phi and
+     * G = Phi^T W Phi, handed to the fluid as a low-rank part
+     * (fluid::CouplingBlock::low_rank_u), so that the Newton matrix keeps
+     * the sparsity of the kernels instead of a dense block on all the
+     * solid's DoFs.
      *
      * With `Brownian motion` the penalty dissipates without the random
      * stress balancing it, so add_solid() can give it its own
@@ -134,11 +139,14 @@ namespace ifem
       bool
       empty() const;
 
-      /** One group per solid: all fluid DoFs its nodes' kernels touch. */
+      /** One group per node and component of every solid: the fluid DoFs
+          of its kernel. */
       std::vector<std::vector<types::global_dof_index>>
       coupling_groups() const override;
 
-      /** The blocks of all solids, on rank 0. */
+      /** The blocks of all solids, on rank 0: per solid one with the force
+          on all its DoFs and (@p jacobian) the low-rank part, then one per
+          node and component with the sparse part. */
       void
       blocks(const TrilinosWrappers::MPI::Vector &u,
              const bool                           jacobian,
@@ -147,11 +155,25 @@ namespace ifem
     private:
       struct Entry
       {
+        /** Every fluid DoF the solid's nodes' kernels touch. */
         std::vector<types::global_dof_index> dofs;
-        /** d F / d u on dofs (symmetric). */
-        FullMatrix<double> jacobian;
+        /** Per node: the (indices into dofs of the dim components,
+            phi) pairs of its kernel. */
+        std::vector<
+          std::vector<std::pair<std::array<unsigned int, dim>, double>>>
+          node_weights;
+        /** k_a = kappa w_a. */
+        std::vector<double> k;
+        /** The rigid modes' part kappa C G^-1 C^T of d F / d u as U V^T:
+            U = kappa C G^-1, V = C = I^T W Phi (dofs x modes). */
+        FullMatrix<double> modes_u, modes_v;
         /** The penalty's fluctuation on dofs (empty: none). */
         Vector<double> fluctuation;
+
+        /** The global DoFs of component @p d of node @p a's kernel, in
+            the order of node_weights[a]. */
+        std::vector<types::global_dof_index>
+        node_dofs(const unsigned int a, const unsigned int d) const;
       };
       /** The solids' blocks (on rank 0 only). */
       std::vector<Entry> entries;
