@@ -1,5 +1,6 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/base/mesh.h>
+#include <ifem/base/parameters.h>
 #include <ifem/base/vessel.h>
 
 #include <deal.II/base/exceptions.h>
@@ -10,10 +11,10 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold_lib.h>
 
-#include "electrode_box.h"
-
 #include <fstream>
 #include <sstream>
+
+#include "electrode_box.h"
 
 namespace ifem
 {
@@ -73,9 +74,11 @@ namespace ifem
         if (mesh_file.empty())
           throw InputError("Mesh/Grid generator = file, but 'Mesh file' "
                            "is empty");
+        const std::string &base
+          = base_directory.empty() ? input_directory() : base_directory;
         if (!std::ifstream(mesh_file) && mesh_file[0] != '/'
-            && std::ifstream(base_directory + mesh_file))
-          mesh_file = base_directory + mesh_file;
+            && std::ifstream(base + mesh_file))
+          mesh_file = base + mesh_file;
         if (!std::ifstream(mesh_file))
           throw InputError("Mesh file '" + mesh_file
                            + "' does not exist or cannot be read");

@@ -1,4 +1,5 @@
 #include <ifem/base/exceptions.h>
+#include <ifem/base/mesh.h>
 #include <ifem/base/parameters.h>
 
 #include <deal.II/base/exceptions.h>
@@ -108,6 +109,22 @@ namespace ifem
       prm.leave_subsection();
   }
 
+  namespace
+  {
+    std::string &
+    input_directory_storage()
+    {
+      static std::string directory;
+      return directory;
+    }
+  } // namespace
+
+  const std::string &
+  input_directory()
+  {
+    return input_directory_storage();
+  }
+
   void
   parse_parameters(
     ParameterHandler                                       &prm,
@@ -115,6 +132,9 @@ namespace ifem
     const std::string                                      &source_name,
     const std::vector<std::pair<std::string, std::string>> &overrides)
   {
+    // (set first: the overrides below may name files, too)
+    input_directory_storage()
+      = std::ifstream(source_name) ? directory_of(source_name) : "";
     try
       {
         prm.parse_input_from_string(text, "", false);

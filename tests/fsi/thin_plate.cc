@@ -50,9 +50,6 @@ namespace
                            ifem::read_file(filename),
                            filename,
                            {{"Mesh/Global refinements", std::to_string(g)},
-                            {"Mesh/Mesh file",
-                             filename.substr(0, filename.rfind('/') + 1)
-                               + "thin_plate_body_fitted.msh"},
                             {"Output/Output directory", directory}});
     std::ostringstream sink;
     std::streambuf    *console = std::cout.rdbuf(sink.rdbuf());

@@ -63,8 +63,10 @@ namespace ifem
 
     /**
      * Reads the entries; throws InputError if the mesh file is named but
-     * does not exist, or a box is malformed. @p base_directory is tried
-     * for relative file names.
+     * does not exist, or a box is malformed. A relative `Mesh file` not
+     * found from the working directory is tried in @p base_directory, or
+     * if that is empty in ifem::input_directory() (the folder of the
+     * .prm being run).
      */
     void
     parse_parameters(ParameterHandler  &prm,

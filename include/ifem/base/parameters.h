@@ -44,7 +44,8 @@ namespace ifem
    * Parses @p text into @p prm, which must have all entries declared: an
    * unknown or misspelled entry, a value out of range, a syntax error all
    * throw an InputError that names @p source_name, the line and the entry.
-   * Then applies @p overrides the same way.
+   * Then applies @p overrides the same way. If @p source_name is a
+   * readable file, its folder becomes the input_directory().
    */
   void
   parse_parameters(
@@ -52,6 +53,16 @@ namespace ifem
     const std::string                                      &text,
     const std::string                                      &source_name,
     const std::vector<std::pair<std::string, std::string>> &overrides);
+
+  /**
+   * The folder (with a trailing '/') of the .prm file parse_parameters()
+   * read last, "" for a text that is not a file (the embedded default
+   * scene, a test's string): relative file names in the parameters, such
+   * as `Mesh/Mesh file`, are tried there when they are not found from the
+   * working directory.
+   */
+  const std::string &
+  input_directory();
 
   /**
    * Sets `Section/Sub/entry` to @p value; throws InputError naming the path
