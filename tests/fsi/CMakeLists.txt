@@ -397,7 +397,7 @@ ifem_add_test(NAME fsi_rigid_fluctuation SOURCE rigid_fluctuation.cc
 # The same for a rigid sphere in the triply periodic box (12^3, dt 0.05),
 # and its diffusion coefficient MSD / (2 t) against k_B T b, b the sphere's
 # steady mobility measured on the same mesh (10 %; benchmark, 3000 steps,
-# about 2 hours on the idle machine).
+# about 30 minutes on the idle machine).
 ifem_add_test(NAME fsi_brownian_sphere SOURCE brownian.cc COMPONENTS fsi
   PROGRAM fsi_brownian ARGS 3000 0.05 1 3d LABELS benchmark TIMEOUT 21600)
 # The effective viscosity of a shear cell (Monitors/Effective viscosity

@@ -9,7 +9,9 @@
 // the electrodes (nodes within d of both) and deposited (within d of
 // exactly one): physics::order_parameter(), physics::rod_contacts().
 // They are written to rods_ac.csv and rods_dc.csv in the runs' output
-// directories and printed. Checks, on the last row: S of the AC run above
+// directories and printed, the rods' centroids and axes per step to
+// rods_ac_axes.csv and rods_dc_axes.csv. Checks, on the last row: S of the AC
+// run above
 // --min-order (default 0.8; AC aligns the rods along the field), and the
 // deposited fraction of the DC run above the AC run's (DC carries the charged
 // rods onto an electrode surface).
@@ -39,6 +41,9 @@ namespace
   struct Row
   {
     double time, order, bridging, deposited;
+    /** Per rod: the centroid of its nodes and its principal axis. */
+    std::vector<Point<3>>     centroids;
+    std::vector<Tensor<1, 3>> axes;
   };
 
   /** The monitors of the rods (all solids) at the current state. */
@@ -69,7 +74,9 @@ namespace
     return {problem.time(),
             ifem::physics::order_parameter(axes, directions),
             contacts.bridging_fraction,
-            contacts.deposited_fraction};
+            contacts.deposited_fraction,
+            centroids,
+            axes};
   }
 
   std::vector<Row>
@@ -110,6 +117,17 @@ namespace
         for (const auto &r : rows)
           out << r.time << ',' << r.order << ',' << r.bridging << ','
               << r.deposited << '\n';
+        // the rods' centroids and axes per step, for the pictures
+        std::ofstream rods(directory + "/"
+                           + csv_name.substr(0, csv_name.size() - 4)
+                           + "_axes.csv");
+        rods << "time,rod,cx,cy,cz,nx,ny,nz\n" << std::setprecision(8);
+        for (const auto &r : rows)
+          for (unsigned int k = 0; k < r.axes.size(); ++k)
+            rods << r.time << ',' << k << ',' << r.centroids[k][0] << ','
+                 << r.centroids[k][1] << ',' << r.centroids[k][2] << ','
+                 << r.axes[k][0] << ',' << r.axes[k][1] << ',' << r.axes[k][2]
+                 << '\n';
       }
     return rows;
   }
