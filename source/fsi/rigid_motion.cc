@@ -140,6 +140,19 @@ namespace ifem
       return y;
     }
 
+    double
+    rigid_penalty_coefficient(const double       beta,
+                              const double       density,
+                              const double       viscosity,
+                              const double       dt,
+                              const double       volume,
+                              const unsigned int n_nodes,
+                              const unsigned int dim)
+    {
+      const double l = std::pow(volume / n_nodes, 1. / dim);
+      return beta * (density / dt + viscosity / (l * l));
+    }
+
     template <int dim>
     void
     RigidConstraint<dim>::clear()

@@ -41,14 +41,14 @@ namespace ifem
       for (unsigned int i = 0; i < solids.size(); ++i)
         if (auto &s = solids[i]; s->rigid)
           {
-            // the penalty dominates the fluid's own operator, inertia
-            // rho_f / dt and viscosity mu / l^2, at the node spacing l
-            const double l
-              = std::pow(s->solid->reference_volume() / s->solid->n_nodes(),
-                         1. / dim);
             const double kappa
-              = params.rigid_penalty
-                * (ns->density() / dt + ns->viscosity() / (l * l));
+              = rigid_penalty_coefficient(params.rigid_penalty,
+                                          ns->density(),
+                                          ns->viscosity(),
+                                          dt,
+                                          s->solid->reference_volume(),
+                                          s->solid->n_nodes(),
+                                          dim);
             rigid_term->add_solid(*s->nodes,
                                   s->solid->current_positions(),
                                   s->rigid_weights,

@@ -28,6 +28,7 @@
 //     tolerance; a third argument replaces mu, a fourth (2d or 3d) the
 //     dimension, a fifth the time step.
 #include <ifem/fsi/fsi_problem.h>
+#include <ifem/fsi/rigid_motion.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/numbers.h>
@@ -290,13 +291,17 @@ end
               << relative(last) << " (the step before " << relative(last - 1)
               << ")" << std::endl;
     // the penalty's share of the drag's power: kappa dev^2 sum w |v|^2
-    // against F V_rel (kappa as FSIProblem::set_rigid_constraint() sets
-    // it, Rigid penalty 100, the node spacing of the solid's mesh)
+    // against F V_rel (kappa of Rigid penalty 100 on the solid's mesh)
     Triangulation<dim> ball;
     GridGenerator::hyper_ball(ball, Point<dim>(), radius);
     ball.refine_global(dim == 2 ? 3 : 2);
-    const double l     = std::pow(m_p / ball.n_vertices(), 1. / dim);
-    const double kappa = 100. * (1. / dt + viscosity / (l * l));
+    const double kappa = ifem::fsi::rigid_penalty_coefficient(100.,
+                                                              1.,
+                                                              viscosity,
+                                                              dt,
+                                                              m_p,
+                                                              ball.n_vertices(),
+                                                              dim);
     const double dev   = c["disc_rigid_deviation"][last];
     const double v_lab = c["disc_vx"][last];
     std::cout << "the rigid penalty's share of the drag's power "

@@ -82,6 +82,22 @@ namespace ifem
                const double                   dt);
 
     /**
+     * The rigidity penalty per unit mass and time of a solid of volume
+     * @p volume with @p n_nodes nodes: kappa = beta (rho_f / dt + mu /
+     * l^2) at the node spacing l = (volume / n_nodes)^(1/dim), i.e. beta
+     * (`FSI/Rigid penalty`) times the fluid's own inertia and viscosity
+     * at that spacing.
+     */
+    double
+    rigid_penalty_coefficient(const double       beta,
+                              const double       density,
+                              const double       viscosity,
+                              const double       dt,
+                              const double       volume,
+                              const unsigned int n_nodes,
+                              const unsigned int dim);
+
+    /**
      * The rigidity constraint of the rigid solids of one time step: a
      * penalty on the non-rigid part of the fluid velocity interpolated at
      * their nodes, inside the fluid's Newton solve,
