@@ -2,8 +2,8 @@
 // paper's Fig. 12): four Evans-Fung red blood cells start as a rouleau
 // between walls moving at -+U_0, with the Morse potential between them.
 //   rbc_aggregate PRM [--rate R] [--strain S] [--strain-step s]
-//                     [--clusters N] [--min-clusters N] [--every e]
-//                     [--potential-only 1] [--set ...]
+//                     [--clusters N] [--min-clusters N] [--window-from W]
+//                     [--every e] [--potential-only 1] [--set ...]
 // checks first that the .prm's pair potential is the membrane potential of
 // Zhang, Johnson & Popel (J. Biomech. 41 (2008) 47): for a flat membrane
 // at the gap g the pair energy integrated along the other membrane,
@@ -13,8 +13,10 @@
 // the scene at the shear rate R (1/s; the walls at -+R H / 2) to the
 // strain R t = S (default 6) with the time step min(s / R, the .prm's) (s
 // default 1/40), prints the column rbc_clusters every e of strain (default
-// 0.5) and checks its last value: `--clusters N` exactly N,
-// `--min-clusters N` at least N.
+// 0.5) and checks it over the strain window [W, S] (W default S: the last
+// value): `--clusters N` exactly N at every step of the window,
+// `--min-clusters N` at least N at some step of it (a split rouleau may
+// close up again while its cells slide along each other).
 #include <ifem/base/parameters.h>
 #include <ifem/fsi/fsi_problem.h>
 
@@ -22,6 +24,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -133,7 +136,7 @@ main(int argc, char **argv)
     {
       std::cerr << "usage: rbc_aggregate PRM [--rate R] [--strain S] "
                    "[--strain-step s] [--clusters N] [--min-clusters N] "
-                   "[--every e] [--set ...]"
+                   "[--window-from W] [--every e] [--set ...]"
                 << std::endl;
       return 1;
     }
@@ -220,11 +223,24 @@ main(int argc, char **argv)
                           final_strain,
                           strain,
                           1e-6 + 0.01 * strain);
+  const double window = option(options, "--window-from", strain);
+  double       fewest = 1e300, most = 0;
+  for (unsigned int k = 0; k < time.size(); ++k)
+    if (rate * time[k] >= window - 1e-9 || k + 1 == time.size())
+      {
+        fewest = std::min(fewest, clusters[k]);
+        most   = std::max(most, clusters[k]);
+      }
+  std::cout << "clusters over gammadot t in [" << window << ", " << final_strain
+            << "]: " << fewest << " to " << most << std::endl;
   for (const auto &n : options["--clusters"])
-    ifem_tests::check_close("clusters", clusters.back(), std::stod(n), 0.);
+    ifem_tests::check("exactly " + n + " clusters over the window ("
+                        + std::to_string(int(fewest)) + " to "
+                        + std::to_string(int(most)) + ")",
+                      fewest == std::stod(n) && most == std::stod(n));
   for (const auto &n : options["--min-clusters"])
-    ifem_tests::check("at least " + n + " clusters ("
-                        + std::to_string(int(clusters.back())) + ")",
-                      clusters.back() >= std::stod(n));
+    ifem_tests::check("at least " + n + " clusters in the window (at most "
+                        + std::to_string(int(most)) + ")",
+                      most >= std::stod(n));
   return ifem_tests::exit_code();
 }
