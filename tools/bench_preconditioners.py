@@ -3,7 +3,7 @@
 preconditioners (doc/fluid.md, "Block preconditioner"), as markdown rows.
 
     tools/bench_preconditioners.py [--ifem build/ifem] [--ranks 1 2]
-        [--preconditioners ilu amg block pcd] [--cases cavity dfg dt]
+        [--preconditioners ilu amg block pcd simple] [--cases cavity dfg dt]
         [--timeout 600]
 
 Runs `build/ifem` (with `mpirun -np R` for R > 1) on:
@@ -14,10 +14,16 @@ Runs `build/ifem` (with `mpirun -np R` for R > 1) on:
   10 steps;
 - dt: the dfg case at refinement 2 with dt = 0.001, 0.01, 0.1, 5 steps;
 - dfg_small_dt (not a default): the dfg case at refinements 1, 2, 3 with
-  dt = 0.001, 5 steps, where the time term dominates convection.
+  dt = 0.001, 5 steps, where the time term dominates convection;
+- dfg3d (not a default): prm/dfg_3d1z.prm (steady, Re 20) at Global
+  refinements 0, 1, 2;
+- dfg_fine (not a default): the dfg case at refinements 2, 3, 4 (ML
+  solves a pressure block of fewer than 2000 DoFs on its coarse level
+  directly, so only levels 3 and up show the AMG of the Schur part).
 Each with `Linear solver/Method = gmres` and the preconditioner named
 (`Linear solver/Preconditioner`: ilu, amg, block = Cahouet-Chabard, pcd =
-pressure convection-diffusion).
+pressure convection-diffusion, simple = SIMPLE's C - B' diag(A)^-1 B), or
+`direct` for `Linear solver/Method = direct` (the .prm's direct solver).
 Prints one markdown table row per run: case, level, DoFs, preconditioner,
 ranks, Newton iterations per step, GMRES iterations per Newton step
 (statistics.csv linear_iterations / newton_iterations, summed over the
@@ -54,6 +60,17 @@ def cases(selected):
                          dfg + ["Mesh/Global refinements=%d" % level,
                                 "Time stepping/Time step=0.01",
                                 "Time stepping/End time=0.1"]))
+    if "dfg3d" in selected:
+        for level in (0, 1, 2):
+            runs.append(("DFG 3D-1Z, steady", str(level), "prm/dfg_3d1z.prm",
+                         ["Mesh/Global refinements=%d" % level,
+                          "Output/Output interval=0"]))
+    if "dfg_fine" in selected:
+        for level in (2, 3, 4):
+            runs.append(("DFG 2D-2, dt 0.01 (fine)", str(level), "prm/dfg_2d2.prm",
+                         dfg + ["Mesh/Global refinements=%d" % level,
+                                "Time stepping/Time step=0.01",
+                                "Time stepping/End time=0.1"]))
     if "dfg_small_dt" in selected:
         for level in (1, 2, 3):
             runs.append(("DFG 2D-2, dt 0.001", str(level), "prm/dfg_2d2.prm",
@@ -73,9 +90,10 @@ def run(ifem, prm, entries, preconditioner, ranks, timeout):
     out = tempfile.mkdtemp(prefix="bench_prec_")
     command = ([] if ranks == 1 else ["mpirun", "-np", str(ranks)])
     command += [ifem, prm]
-    for e in entries + ["Linear solver/Method=gmres",
-                        "Linear solver/Preconditioner=" + preconditioner,
-                        "Output/Output directory=" + out]:
+    solver = (["Linear solver/Method=direct"] if preconditioner == "direct"
+              else ["Linear solver/Method=gmres",
+                    "Linear solver/Preconditioner=" + preconditioner])
+    for e in entries + solver + ["Output/Output directory=" + out]:
         command += ["--set", e]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")

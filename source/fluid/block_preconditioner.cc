@@ -1,7 +1,7 @@
 // The block preconditioner of the fluid's Jacobian and its Schur
 // complement approximations (block_preconditioner.h): Cahouet-Chabard
 // (`Preconditioner = block`) and the pressure convection-diffusion
-// approximation (`Preconditioner = pcd`).
+// approximation (`Preconditioner = pcd`); SIMPLE's is in simple_schur.cc.
 #include <ifem/fluid/stabilization.h>
 
 #include <deal.II/base/quadrature_lib.h>
@@ -24,74 +24,71 @@ namespace ifem
 {
   namespace fluid
   {
+    void
+    extract_block(const TrilinosWrappers::SparseMatrix &source,
+                  const IndexSet                       &owned,
+                  const BlockRange                     &rows,
+                  const BlockRange                     &columns,
+                  const MPI_Comm                        comm,
+                  TrilinosWrappers::SparseMatrix       &block)
+    {
+      const IndexSet row_set    = owned.get_view(rows.begin, rows.end);
+      const IndexSet column_set = owned.get_view(columns.begin, columns.end);
+      const bool     diagonal   = rows.begin == columns.begin;
+      std::vector<std::vector<types::global_dof_index>> entry_columns(
+        row_set.n_elements());
+      std::vector<std::vector<double>>  values(row_set.n_elements());
+      TrilinosWrappers::SparsityPattern pattern(row_set, column_set, comm);
+      // Epetra's local rows are the owned rows in ascending order, as the
+      // elements of `row_set`. (deal.II's row iterators step onto the next
+      // global row, which another rank may own.)
+      const Epetra_CrsMatrix &matrix = source.trilinos_matrix();
+      unsigned int            k      = 0;
+      for (int local = 0; local < matrix.NumMyRows(); ++local)
+        {
+          const types::global_dof_index row
+            = TrilinosWrappers::global_row_index(matrix, local);
+          if (row < rows.begin || row >= rows.end)
+            continue;
+          int     n_entries = 0;
+          double *entries   = nullptr;
+          int    *indices   = nullptr;
+          matrix.ExtractMyRowView(local, n_entries, entries, indices);
+          for (int e = 0; e < n_entries; ++e)
+            {
+              const types::global_dof_index column
+                = TrilinosWrappers::global_column_index(matrix, indices[e]);
+              if (column >= columns.begin && column < columns.end
+                  && (entries[e] != 0. || (diagonal && column == row)))
+                {
+                  entry_columns[k].push_back(column - columns.begin);
+                  values[k].push_back(entries[e]);
+                }
+            }
+          pattern.add_entries(row - rows.begin,
+                              entry_columns[k].begin(),
+                              entry_columns[k].end());
+          ++k;
+        }
+      AssertThrow(k == row_set.n_elements(), ExcInternalError());
+      pattern.compress();
+      block.reinit(pattern);
+      k = 0;
+      for (const auto r : row_set)
+        {
+          block.set(r,
+                    entry_columns[k].size(),
+                    entry_columns[k].data(),
+                    values[k].data(),
+                    false);
+          ++k;
+        }
+      block.compress(VectorOperation::insert);
+    }
+
+
     namespace
     {
-      /**
-       * The diagonal block [begin, end) x [begin, end) of @p source (DoFs
-       * numbered block-wise) as a matrix of its own, numbered from 0; the
-       * zeros of the pattern are left out, the diagonal is kept.
-       */
-      void
-      extract_diagonal_block(const TrilinosWrappers::SparseMatrix &source,
-                             const IndexSet                       &owned,
-                             const types::global_dof_index         begin,
-                             const types::global_dof_index         end,
-                             const MPI_Comm                        comm,
-                             TrilinosWrappers::SparseMatrix       &block)
-      {
-        const IndexSet rows = owned.get_view(begin, end);
-        std::vector<std::vector<types::global_dof_index>> columns(
-          rows.n_elements());
-        std::vector<std::vector<double>>  values(rows.n_elements());
-        TrilinosWrappers::SparsityPattern pattern(rows, rows, comm);
-        // Epetra's local rows are the owned rows in ascending order, as
-        // the elements of `rows`. (deal.II's row iterators step onto the
-        // next global row, which another rank may own.)
-        const Epetra_CrsMatrix &matrix = source.trilinos_matrix();
-        unsigned int            k      = 0;
-        for (int local = 0; local < matrix.NumMyRows(); ++local)
-          {
-            const types::global_dof_index row
-              = TrilinosWrappers::global_row_index(matrix, local);
-            if (row < begin || row >= end)
-              continue;
-            int     n_entries = 0;
-            double *entries   = nullptr;
-            int    *indices   = nullptr;
-            matrix.ExtractMyRowView(local, n_entries, entries, indices);
-            for (int e = 0; e < n_entries; ++e)
-              {
-                const types::global_dof_index column
-                  = TrilinosWrappers::global_column_index(matrix, indices[e]);
-                if (column >= begin && column < end
-                    && (entries[e] != 0. || column == row))
-                  {
-                    columns[k].push_back(column - begin);
-                    values[k].push_back(entries[e]);
-                  }
-              }
-            pattern.add_entries(row - begin,
-                                columns[k].begin(),
-                                columns[k].end());
-            ++k;
-          }
-        AssertThrow(k == rows.n_elements(), ExcInternalError());
-        pattern.compress();
-        block.reinit(pattern);
-        k = 0;
-        for (const auto r : rows)
-          {
-            block.set(r,
-                      columns[k].size(),
-                      columns[k].data(),
-                      values[k].data(),
-                      false);
-            ++k;
-          }
-        block.compress(VectorOperation::insert);
-      }
-
-
       /**
        * The mass that keeps a pressure Laplacian regular without a pressure
        * Dirichlet condition: 1e-2 / diam^2 of the mesh's bounding box, well
@@ -322,12 +319,12 @@ namespace ifem
              &operators.convection,
              &operators.mass};
         for (unsigned int m = 0; m < full.size(); ++m)
-          extract_diagonal_block(full[m],
-                                 owned,
-                                 n_velocity,
-                                 n_all,
-                                 comm,
-                                 *blocks[m]);
+          extract_block(full[m],
+                        owned,
+                        {n_velocity, n_all},
+                        {n_velocity, n_all},
+                        comm,
+                        *blocks[m]);
         const IndexSet owned_p = owned.get_view(n_velocity, n_all);
         for (const auto g : owned_p)
           if (inflow.is_constrained(g + n_velocity)
@@ -482,12 +479,12 @@ namespace ifem
       const types::global_dof_index n_all      = dofs.n_dofs();
       n_owned_velocity = owned.get_view(0, n_velocity).n_elements();
 
-      extract_diagonal_block(jacobian,
-                             owned,
-                             0,
-                             n_velocity,
-                             comm,
-                             velocity_block);
+      extract_block(jacobian,
+                    owned,
+                    {0, n_velocity},
+                    {0, n_velocity},
+                    comm,
+                    velocity_block);
       {
         const FEValuesExtractors::Vector velocities(0);
         std::vector<std::vector<bool>>   modes;
@@ -495,29 +492,47 @@ namespace ifem
                                          dofs.get_fe().component_mask(
                                            velocities),
                                          modes);
-        velocity_amg.initialize(velocity_block, fluid_amg_data(modes));
+        // Three ILU sweeps instead of the monolithic AMG's two: on DFG
+        // 2D-2 at level 4 (56k velocity DoFs) they halve the FGMRES
+        // iterations (134.6 to 64.5 per Newton step with `simple`; 47.6
+        // with an exact velocity solve), below it they change nothing.
+        TrilinosWrappers::PreconditionAMG::AdditionalData data
+          = fluid_amg_data(modes);
+        data.smoother_sweeps = 3;
+        velocity_amg.initialize(velocity_block, data);
       }
 
-      PressureOptions options;
-      options.transient = transient_coefficient;
-      options.tau_dt    = tau_dt;
-      options.convection
-        = params.preconditioner == NavierStokesParameters::Preconditioner::pcd;
-      PressureOperators operators = assemble_pressure_operators(dofs,
-                                                                mapping,
-                                                                constraints,
-                                                                state,
-                                                                params,
-                                                                jacobian,
-                                                                n_velocity,
-                                                                options);
-      if (options.convection)
-        schur = std::make_unique<PressureConvectionDiffusion>(
-          operators,
-          transient_coefficient);
+      if (params.preconditioner
+          == NavierStokesParameters::Preconditioner::simple)
+        schur = make_simple_schur(jacobian,
+                                  velocity_block,
+                                  owned,
+                                  {0, n_velocity},
+                                  {n_velocity, n_all},
+                                  comm);
       else
-        schur
-          = std::make_unique<CahouetChabard>(operators, transient_coefficient);
+        {
+          PressureOptions options;
+          options.transient  = transient_coefficient;
+          options.tau_dt     = tau_dt;
+          options.convection = params.preconditioner
+                               == NavierStokesParameters::Preconditioner::pcd;
+          PressureOperators operators = assemble_pressure_operators(dofs,
+                                                                    mapping,
+                                                                    constraints,
+                                                                    state,
+                                                                    params,
+                                                                    jacobian,
+                                                                    n_velocity,
+                                                                    options);
+          if (options.convection)
+            schur = std::make_unique<PressureConvectionDiffusion>(
+              operators,
+              transient_coefficient);
+          else
+            schur = std::make_unique<CahouetChabard>(operators,
+                                                     transient_coefficient);
+        }
 
       const IndexSet owned_u = owned.get_view(0, n_velocity);
       const IndexSet owned_p = owned.get_view(n_velocity, n_all);

@@ -1,7 +1,8 @@
 /**
  * @file
- * The block preconditioner of `Linear solver/Preconditioner = block | pcd`
- * (doc/fluid.md, "Block preconditioner"): FGMRES's right preconditioner
+ * The block preconditioner of `Linear solver/Preconditioner = block | pcd |
+ * simple` (doc/fluid.md, "Block preconditioner"): FGMRES's right
+ * preconditioner
  * for the Jacobian with the DoFs numbered velocity first, and its Schur
  * complement approximations. Internal to the fluid component.
  */
@@ -40,13 +41,48 @@ namespace ifem
             const TrilinosWrappers::MPI::Vector &src) const = 0;
     };
 
+    /** A half-open range [begin, end) of global DoF indices. */
+    struct BlockRange
+    {
+      types::global_dof_index begin, end;
+    };
+
+    /**
+     * The block @p rows x @p columns of @p source (DoFs numbered
+     * block-wise, @p owned the rank's rows) as a matrix of its own, rows
+     * and columns numbered from 0; the zeros of the pattern are left out,
+     * the diagonal of a diagonal block is kept.
+     */
+    void
+    extract_block(const TrilinosWrappers::SparseMatrix &source,
+                  const IndexSet                       &owned,
+                  const BlockRange                     &rows,
+                  const BlockRange                     &columns,
+                  const MPI_Comm                        comm,
+                  TrilinosWrappers::SparseMatrix       &block);
+
+    /**
+     * The SIMPLE approximation S ~ C - B' diag(A)^-1 B (`simple`,
+     * simple_schur.cc) of the Jacobian @p jacobian with the velocity DoFs
+     * @p velocity and the pressure DoFs @p pressure, from its velocity
+     * block @p velocity_block.
+     */
+    std::unique_ptr<SchurApproximation>
+    make_simple_schur(const TrilinosWrappers::SparseMatrix &jacobian,
+                      const TrilinosWrappers::SparseMatrix &velocity_block,
+                      const IndexSet                       &owned,
+                      const BlockRange                     &velocity,
+                      const BlockRange                     &pressure,
+                      const MPI_Comm                        comm);
+
     /**
      * The block upper-triangular preconditioner P = [A B; 0 S] of the
      * Jacobian J = [A B; B' C] (velocity first), applied with FGMRES:
      * P^-1 r = (A^-1 (r_u - B z_p), z_p), z_p = S^-1 r_p. A^-1 is one ML
      * AMG V-cycle on the velocity block (constant modes per component);
      * S^-1 is the Cahouet-Chabard approximation (`block`) or the pressure
-     * convection-diffusion one (`pcd`), block_preconditioner.cc.
+     * convection-diffusion one (`pcd`), block_preconditioner.cc, or
+     * SIMPLE's (`simple`), simple_schur.cc.
      */
     template <int dim>
     class BlockSchurPreconditioner

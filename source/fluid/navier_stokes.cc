@@ -194,11 +194,7 @@ namespace ifem
     {
       TimerOutput::Scope scope(timer, "setup");
       dof_handler.distribute_dofs(fe);
-      if (params.linear_solver == NavierStokesParameters::LinearSolver::gmres
-          && (params.preconditioner
-                == NavierStokesParameters::Preconditioner::block
-              || params.preconditioner
-                   == NavierStokesParameters::Preconditioner::pcd))
+      if (params.block_preconditioned())
         {
           // Velocity first, pressure second (each rank owns a range of
           // each), so that the block preconditioner takes its blocks as

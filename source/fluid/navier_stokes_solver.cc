@@ -154,9 +154,7 @@ namespace ifem
                             std::max(params.linear_tolerance * rhs.l2_norm(),
                                      1e-15));
       control.enable_history_data();
-      if (params.preconditioner == NavierStokesParameters::Preconditioner::block
-          || params.preconditioner
-               == NavierStokesParameters::Preconditioner::pcd)
+      if (params.block_preconditioned())
         {
           if (new_matrix || !block_preconditioner)
             {
@@ -193,6 +191,9 @@ namespace ifem
                 params.preconditioner
                     == NavierStokesParameters::Preconditioner::pcd
                   ? "FGMRES with the block preconditioner (pcd)"
+                : params.preconditioner
+                    == NavierStokesParameters::Preconditioner::simple
+                  ? "FGMRES with the block preconditioner (simple)"
                   : "FGMRES with the block preconditioner",
                 control);
             }

@@ -234,7 +234,7 @@ namespace ifem
                           "gmres (preconditioned) or direct (Amesos).");
         prm.declare_entry("Preconditioner",
                           "ilu",
-                          Patterns::Selection("ilu|amg|block|pcd"),
+                          Patterns::Selection("ilu|amg|block|pcd|simple"),
                           "Trilinos Ifpack ILU or ML AMG of the monolithic "
                           "Jacobian (GMRES), or block: FGMRES with a block "
                           "triangular preconditioner (ML AMG on the velocity "
@@ -244,7 +244,10 @@ namespace ifem
                           "the pressure convection-diffusion Schur "
                           "approximation (Cahouet-Chabard plus the "
                           "convection, p = 0 at the inflow in its "
-                          "Laplacian), for convection-dominated flow.");
+                          "Laplacian), for convection-dominated flow, or "
+                          "simple: the same with the Schur approximation C - "
+                          "B' diag(A)^-1 B assembled from the Jacobian's own "
+                          "blocks (SIMPLE; fewest iterations on DFG 2D-2).");
         prm.declare_entry("Tolerance",
                           "1e-6",
                           Patterns::Double(0., 1.),
@@ -433,7 +436,8 @@ namespace ifem
         p.preconditioner        = preconditioner == "amg" ? Preconditioner::amg
                                   : preconditioner == "block" ? Preconditioner::block
                                   : preconditioner == "pcd" ? Preconditioner::pcd
-                                                            : Preconditioner::ilu;
+                                  : preconditioner == "simple" ? Preconditioner::simple
+                                                               : Preconditioner::ilu;
         p.linear_tolerance      = prm.get_double("Tolerance");
         p.linear_max_iterations = prm.get_integer("Max iterations");
         p.gmres_restart         = prm.get_integer("GMRES restart");

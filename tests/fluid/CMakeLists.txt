@@ -158,6 +158,13 @@ ifem_add_test(NAME fluid_block_preconditioner_pcd SOURCE block_preconditioner.cc
 ifem_add_test(NAME fluid_block_preconditioner_pcd SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid MPI 2 ARGS solution pcd)
 ifem_add_test(NAME fluid_block_preconditioner_pcd_iterations SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations steady pcd)
 ifem_add_test(NAME fluid_block_preconditioner_pcd_iterations_bdf2 SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS iterations bdf2 pcd)
+# Linear solver/Preconditioner = simple (SIMPLE's Schur approximation C -
+# B' diag(A)^-1 B from the Jacobian's own blocks): the cavity (steady,
+# BDF2) and DFG 2D-2's channel give the direct solver's solution, 1 and 2
+# ranks. Its iteration counts are a measurement (doc/benchmarks.md): it is
+# not robust in h in the steady viscous limit.
+ifem_add_test(NAME fluid_block_preconditioner_simple SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS solution simple)
+ifem_add_test(NAME fluid_block_preconditioner_simple SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid MPI 2 ARGS solution simple)
 # The random stress of `Brownian motion` (doc/brownian.md): its covariance
 # against the fluctuation-dissipation closed form (4 standard errors); a
 # periodic box on 1 and 2 ranks against one stored output, restart, and

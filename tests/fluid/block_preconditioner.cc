@@ -1,12 +1,13 @@
-// `Linear solver/Preconditioner = block` and `pcd` (FGMRES with the block
-// triangular preconditioner: AMG on the velocity block, the Cahouet-Chabard
-// or the pressure convection-diffusion Schur complement approximation).
+// `Linear solver/Preconditioner = block`, `pcd` and `simple` (FGMRES with
+// the block triangular preconditioner: AMG on the velocity block, the
+// Cahouet-Chabard, the pressure convection-diffusion or SIMPLE's Schur
+// complement approximation).
 //
-// Argument `solution [block|pcd]`: on the lid-driven cavity at Re = 100, 16
-// x 16 with a refined corner (hanging nodes), steady and three BDF2 steps,
+// Argument `solution [block|pcd|simple]`: on the lid-driven cavity at Re = 100,
+// 16 x 16 with a refined corner (hanging nodes), steady and three BDF2 steps,
 // the block-preconditioned Newton gives the solution of the direct solver
-// (Amesos KLU) to solver tolerance; with `pcd` also on DFG 2D-2's channel
-// (level 1, the cylinder's ring refined once more: hanging nodes, an
+// (Amesos KLU) to solver tolerance; with `pcd` or `simple` also on DFG 2D-2's
+// channel (level 1, the cylinder's ring refined once more: hanging nodes, an
 // inflow whose pressure the PCD Laplacian holds at zero, a curved
 // boundary), three BDF2 steps from the Poiseuille flow at Re = 100. The
 // block preconditioner numbers the DoFs velocity first, so the two are
@@ -19,12 +20,15 @@
 // `bdf2` also: on 64 x 64, dt = 0.001, 0.01 and 0.1 change them by at most
 // 2x (robust in dt).
 //
-// Arguments `iterations dfg [pcd]`: the same two criteria on DFG 2D-2's
-// channel with the solver settings of prm/dfg_2d2.prm, the runs of
-// tools/bench_preconditioners.py --cases dfg dt (levels 1, 2, 3 at dt 0.01,
-// 10 steps; dt 0.001, 0.01, 0.1 at level 2, 5 steps). Neither
-// approximation meets them (doc/benchmarks.md), so this is a measurement,
-// not a ctest.
+// Arguments `iterations dfg [pcd|simple] [fine]`: the same two criteria on
+// DFG 2D-2's channel with the solver settings of prm/dfg_2d2.prm, the runs
+// of tools/bench_preconditioners.py --cases dfg dt (levels 1, 2, 3 at dt
+// 0.01, 10 steps, or 2, 3, 4 with `fine`; dt 0.001, 0.01, 0.1 at level 2, 5
+// steps). No approximation meets them (doc/benchmarks.md), so this is a
+// measurement, not a ctest.
+//
+// `simple` (SIMPLE's Schur approximation) is not robust in the steady
+// viscous limit, so it runs `solution` only.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
@@ -187,18 +191,18 @@ namespace
   }
 
   void
-  check_channel_iterations()
+  check_channel_iterations(const std::vector<unsigned int> &levels)
   {
     if (root())
       std::cout << "DFG 2D-2 channel, dt = 0.01, 10 steps:" << std::endl;
     std::vector<double> per_step;
-    for (const unsigned int refinements : {1u, 2u, 3u})
+    for (const unsigned int refinements : levels)
       per_step.push_back(channel_iterations(refinements, 0.01, 10));
     for (unsigned int k = 1; k < per_step.size(); ++k)
       {
         const double growth = per_step[k] / per_step[k - 1];
         if (root())
-          std::cout << "  growth at level " << k + 1 << ": " << growth
+          std::cout << "  growth at level " << levels[k] << ": " << growth
                     << std::endl;
         ifem_tests::check("DFG 2D-2: iterations grow by at most 1.3x",
                           growth <= 1.3);
@@ -347,15 +351,18 @@ main(int argc, char **argv)
   };
   if (has("pcd"))
     preconditioner = Precond::pcd;
+  if (has("simple"))
+    preconditioner = Precond::simple;
   if (mode == "iterations" && has("dfg"))
-    check_channel_iterations();
+    check_channel_iterations(has("fine") ? std::vector<unsigned int>{2, 3, 4}
+                                         : std::vector<unsigned int>{1, 2, 3});
   else if (mode == "iterations")
     check_iterations(has("bdf2"));
   else
     {
       for (const bool transient : {false, true})
         check_solution(transient);
-      if (preconditioner == Precond::pcd)
+      if (preconditioner != Precond::block)
         check_solution(true, true);
     }
   return ifem_tests::exit_code();

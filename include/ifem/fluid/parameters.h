@@ -176,15 +176,28 @@ namespace ifem
           a L_p^-1 + M_w^-1 (block), a = rho a_0/dt, L_p the pressure
           Laplacian, M_w the pressure mass weighted by 1/(mu + rho
           tau_LSIC), or by that plus the pressure convection M_p^-1 K_p
-          A_p^-1 (pcd; doc/fluid.md, "Block preconditioner"). The DoFs are
-          then numbered velocity first, pressure second. */
+          A_p^-1 (pcd; doc/fluid.md, "Block preconditioner"), or by C - B'
+          diag(A)^-1 B assembled from the Jacobian's own blocks (simple,
+          the SIMPLE approximation). The DoFs are then numbered velocity
+          first, pressure second. */
       enum class Preconditioner
       {
         ilu,
         amg,
         block,
-        pcd
+        pcd,
+        simple
       };
+      /** Whether the preconditioner is one of the block ones (block, pcd,
+          simple: FGMRES, the DoFs numbered velocity first). */
+      bool
+      block_preconditioned() const
+      {
+        return linear_solver == LinearSolver::gmres
+               && (preconditioner == Preconditioner::block
+                   || preconditioner == Preconditioner::pcd
+                   || preconditioner == Preconditioner::simple);
+      }
       LinearSolver   linear_solver         = LinearSolver::gmres;
       Preconditioner preconditioner        = Preconditioner::ilu;
       double         linear_tolerance      = 1e-6;
