@@ -254,9 +254,9 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
 # prm/rbc_contraction_sickle.prm; doc/fsi_scenes.md, section 10): every
 # normal cell's centroid passes the throat within the run, and the sickle
 # case's mean flow rate over the last quarter of the run is below half the
-# normal case's (label benchmark, ~15 min). It fails: the ratio is 0.34,
-# but two of the three normal cells jam the taper and have not passed by
-# t = 4 s (doc/fsi_scenes.md, section 10).
+# normal case's (label benchmark, ~10 min): the pair of normal cells jams
+# the taper for ~2 s and passes at t = 5.0 and 5.27 s, the ratio is 0.15
+# (doc/fsi_scenes.md, section 10).
 ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
   COMPONENTS fsi LABELS benchmark TIMEOUT 7200
   ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_contraction.prm
