@@ -180,7 +180,22 @@ namespace ifem
                                     const unsigned int index,
                                     FieldSeries       &series) const
     {
-      TimerOutput::Scope       scope(timer, "output");
+      TimerOutput::Scope scope(timer, "output");
+      // With the velocity-first numbering each rank owns two ranges of
+      // DoFs, and deal.II 9.4's DataOut hangs on them on more than one
+      // rank (both ranks inside the Partitioner's index-owner consensus of
+      // add_data_vector: doc/fluid.md, "Block preconditioner"). Stop with
+      // the reason instead.
+      AssertThrow(!params.block_preconditioned()
+                    || Utilities::MPI::n_mpi_processes(
+                         dof_handler.get_communicator())
+                         == 1,
+                  ExcMessage(
+                    "Output: writing the fluid's fields with Linear "
+                    "solver/Preconditioner = block, pcd or simple (DoFs "
+                    "numbered velocity first) on more than one rank hangs "
+                    "in deal.II 9.4's DataOut; run on one rank, choose "
+                    "Preconditioner = amg or ilu, or write no fields."));
       std::vector<std::string> names(dim, "velocity");
       names.emplace_back("pressure");
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
