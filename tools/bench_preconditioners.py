@@ -54,29 +54,25 @@ def cases(selected):
            "Boundary conditions/Boundary condition 0/Velocity=%s; 0" % INFLOW,
            "Initial condition/Velocity=%s; 0" % INFLOW,
            "Output/Checkpoint interval=0", "Output/Output interval=0"]
-    if "dfg" in selected:
-        for level in (1, 2, 3):
-            runs.append(("DFG 2D-2, dt 0.01", str(level), "prm/dfg_2d2.prm",
+
+    def dfg_levels(label, levels, dt, steps):
+        for level in levels:
+            runs.append((label, str(level), "prm/dfg_2d2.prm",
                          dfg + ["Mesh/Global refinements=%d" % level,
-                                "Time stepping/Time step=0.01",
-                                "Time stepping/End time=0.1"]))
+                                "Time stepping/Time step=%g" % dt,
+                                "Time stepping/End time=%g" % (steps * dt)]))
+
+    if "dfg" in selected:
+        dfg_levels("DFG 2D-2, dt 0.01", (1, 2, 3), 0.01, 10)
     if "dfg3d" in selected:
         for level in (0, 1, 2):
             runs.append(("DFG 3D-1Z, steady", str(level), "prm/dfg_3d1z.prm",
                          ["Mesh/Global refinements=%d" % level,
                           "Output/Output interval=0"]))
     if "dfg_fine" in selected:
-        for level in (2, 3, 4):
-            runs.append(("DFG 2D-2, dt 0.01 (fine)", str(level), "prm/dfg_2d2.prm",
-                         dfg + ["Mesh/Global refinements=%d" % level,
-                                "Time stepping/Time step=0.01",
-                                "Time stepping/End time=0.1"]))
+        dfg_levels("DFG 2D-2, dt 0.01 (fine)", (2, 3, 4), 0.01, 10)
     if "dfg_small_dt" in selected:
-        for level in (1, 2, 3):
-            runs.append(("DFG 2D-2, dt 0.001", str(level), "prm/dfg_2d2.prm",
-                         dfg + ["Mesh/Global refinements=%d" % level,
-                                "Time stepping/Time step=0.001",
-                                "Time stepping/End time=0.005"]))
+        dfg_levels("DFG 2D-2, dt 0.001", (1, 2, 3), 0.001, 5)
     if "dt" in selected:
         for dt in (0.001, 0.01, 0.1):
             runs.append(("DFG 2D-2, level 2", "dt %g" % dt, "prm/dfg_2d2.prm",

@@ -28,7 +28,7 @@
 // measurement, not a ctest.
 //
 // `simple` (SIMPLE's Schur approximation) is not robust in the steady
-// viscous limit, so it runs `solution` only.
+// viscous limit, so its ctests run `solution` only.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
