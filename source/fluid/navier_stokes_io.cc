@@ -22,6 +22,39 @@ namespace ifem
   namespace fluid
   {
     template <int dim>
+    TrilinosWrappers::MPI::Vector
+    copy_to_numbering(const DoFHandler<dim>               &from_dofs,
+                      const TrilinosWrappers::MPI::Vector &from,
+                      const DoFHandler<dim>               &to_dofs)
+    {
+      const MPI_Comm                comm  = from_dofs.get_communicator();
+      const IndexSet               &owned = to_dofs.locally_owned_dofs();
+      TrilinosWrappers::MPI::Vector owned_values(owned, comm);
+      const unsigned int            n = from_dofs.get_fe().n_dofs_per_cell();
+      std::vector<types::global_dof_index> from_indices(n), to_indices(n);
+      // every locally owned DoF lies on a locally owned cell
+      for (const auto &cell : from_dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(from_indices);
+            const typename DoFHandler<dim>::active_cell_iterator other(
+              &to_dofs.get_triangulation(),
+              cell->level(),
+              cell->index(),
+              &to_dofs);
+            other->get_dof_indices(to_indices);
+            for (unsigned int i = 0; i < n; ++i)
+              if (owned.is_element(to_indices[i]))
+                owned_values[to_indices[i]] = from[from_indices[i]];
+          }
+      owned_values.compress(VectorOperation::insert);
+      TrilinosWrappers::MPI::Vector
+        ghosted(owned, DoFTools::extract_locally_relevant_dofs(to_dofs), comm);
+      ghosted = owned_values;
+      return ghosted;
+    }
+
+    template <int dim>
     void
     NavierStokes<dim>::refine_flagged_cells()
     {
@@ -182,20 +215,22 @@ namespace ifem
     {
       TimerOutput::Scope scope(timer, "output");
       // With the velocity-first numbering each rank owns two ranges of
-      // DoFs, and deal.II 9.4's DataOut hangs on them on more than one
-      // rank (both ranks inside the Partitioner's index-owner consensus of
-      // add_data_vector: doc/fluid.md, "Block preconditioner"). Stop with
-      // the reason instead.
-      AssertThrow(!params.block_preconditioned()
-                    || Utilities::MPI::n_mpi_processes(
-                         dof_handler.get_communicator())
-                         == 1,
-                  ExcMessage(
-                    "Output: writing the fluid's fields with Linear "
-                    "solver/Preconditioner = block, pcd or simple (DoFs "
-                    "numbered velocity first) on more than one rank hangs "
-                    "in deal.II 9.4's DataOut; run on one rank, choose "
-                    "Preconditioner = amg or ilu, or write no fields."));
+      // DoFs, on which deal.II 9.4's DataOut hangs on more than one rank
+      // (both ranks inside the Partitioner's index-owner consensus of
+      // add_data_vector: doc/fluid.md, "Block preconditioner"). The fields
+      // are written from a copy in distribute_dofs()' own numbering, one
+      // range per rank.
+      DoFHandler<dim>               standard_dofs;
+      TrilinosWrappers::MPI::Vector standard_solution;
+      const bool                    copy = params.block_preconditioned()
+                        && Utilities::MPI::n_mpi_processes(comm) > 1;
+      if (copy)
+        {
+          standard_dofs.reinit(triangulation);
+          standard_dofs.distribute_dofs(fe);
+          standard_solution
+            = copy_to_numbering(dof_handler, solution, standard_dofs);
+        }
       std::vector<std::string> names(dim, "velocity");
       names.emplace_back("pressure");
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
@@ -206,8 +241,8 @@ namespace ifem
         DataComponentInterpretation::component_is_scalar);
 
       DataOut<dim> data_out;
-      data_out.attach_dof_handler(dof_handler);
-      data_out.add_data_vector(solution,
+      data_out.attach_dof_handler(copy ? standard_dofs : dof_handler);
+      data_out.add_data_vector(copy ? standard_solution : solution,
                                names,
                                DataOut<dim>::type_dof_data,
                                interpretation);
@@ -245,6 +280,10 @@ namespace ifem
     }
 
 #define IFEM_INSTANTIATE(dim)                                             \
+  template TrilinosWrappers::MPI::Vector copy_to_numbering(               \
+    const DoFHandler<dim> &,                                              \
+    const TrilinosWrappers::MPI::Vector &,                                \
+    const DoFHandler<dim> &);                                             \
   template void NavierStokes<dim>::refine_flagged_cells();                \
   template void NavierStokes<dim>::save(const std::string &) const;       \
   template void NavierStokes<dim>::load(const std::string &, const bool); \

@@ -166,11 +166,18 @@ ifem_add_test(NAME fluid_block_preconditioner_pcd_iterations_bdf2 SOURCE block_p
 ifem_add_test(NAME fluid_block_preconditioner_simple SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid ARGS solution simple)
 ifem_add_test(NAME fluid_block_preconditioner_simple SOURCE block_preconditioner.cc PROGRAM fluid_block_preconditioner COMPONENTS base fluid MPI 2 ARGS solution simple)
 # With the velocity-first numbering deal.II 9.4's DataOut hangs on two
-# ranks: the fluid's field output stops with the reason instead.
-ifem_add_prm_test(NAME fluid_block_output_two_ranks PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm MPI 2
-  ARGS --set "Mesh/Global refinements=3" --set "Linear solver/Method=gmres"
-    --set "Linear solver/Preconditioner=block"
-  EXPECT_FAILURE "write no fields")
+# ranks; the fluid writes its fields through a copy in the standard
+# numbering (copy_to_numbering: exact on a mesh with hanging nodes, 2d and
+# 3d, 1 and 2 ranks), and a block-preconditioned run on two ranks writes
+# its fields (vtu and hdf5) within the timeout.
+ifem_add_test(NAME fluid_output_numbering SOURCE output_numbering.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_output_numbering SOURCE output_numbering.cc COMPONENTS base fluid MPI 2)
+foreach(_format vtu hdf5)
+  ifem_add_prm_test(NAME fluid_block_output_two_ranks_${_format} PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm MPI 2
+    TIMEOUT 120
+    ARGS --set "Mesh/Global refinements=3" --set "Linear solver/Method=gmres"
+      --set "Linear solver/Preconditioner=block" --set "Output/Output format=${_format}")
+endforeach()
 # The random stress of `Brownian motion` (doc/brownian.md): its covariance
 # against the fluctuation-dissipation closed form (4 standard errors); a
 # periodic box on 1 and 2 ranks against one stored output, restart, and

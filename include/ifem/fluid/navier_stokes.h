@@ -656,6 +656,20 @@ namespace ifem
       double                current_time = 0.;
       unsigned int          current_step = 0;
     };
+
+    /**
+     * The finite element function @p from of @p from_dofs (ghosted) in the
+     * numbering of @p to_dofs, a DoFHandler with the same element on the
+     * same mesh (a renumbered one, or one without the renumbering),
+     * ghosted. Cell by cell, so constraints that @p from satisfies hold
+     * for the copy. NavierStokes::write_output() writes the fields of the
+     * velocity-first numbering through it.
+     */
+    template <int dim>
+    TrilinosWrappers::MPI::Vector
+    copy_to_numbering(const DoFHandler<dim>               &from_dofs,
+                      const TrilinosWrappers::MPI::Vector &from,
+                      const DoFHandler<dim>               &to_dofs);
   } // namespace fluid
 } // namespace ifem
 
