@@ -173,6 +173,32 @@ namespace ifem
           return in_other(a, b) || in_other(b, a);
         }
 
+        /**
+         * Whether the copies @p a and @p b overlap or their boundary
+         * vertices come closer than @p margin.
+         */
+        bool
+        too_close(const solid::Placement<dim> &a,
+                  const solid::Placement<dim> &b,
+                  const double                 margin) const
+        {
+          if (a.position.distance(b.position) >= 2. * radius + margin)
+            return false;
+          if (overlap(a, b))
+            return true;
+          std::vector<Point<dim>> on_b;
+          for (const auto &v : boundary)
+            on_b.push_back(b.map(centroid, v));
+          for (const auto &v : boundary)
+            {
+              const Point<dim> p = a.map(centroid, v);
+              for (const auto &q : on_b)
+                if (p.distance(q) < margin)
+                  return true;
+            }
+          return false;
+        }
+
         Point<dim>              centroid;
         double                  volume = 0, radius = 0;
         std::vector<Point<dim>> boundary;
@@ -224,6 +250,21 @@ namespace ifem
                         Patterns::Double(0.),
                         "The least gap between two packed copies' bounding "
                         "circles (spheres).");
+      prm.declare_entry("Packing overlap",
+                        "bounding",
+                        Patterns::Selection("bounding|shape"),
+                        "Packing: when two copies are too close. bounding: "
+                        "their bounding circles (spheres) plus Packing "
+                        "margin meet; shape: a boundary vertex of one lies "
+                        "in the other, or two boundary vertices come closer "
+                        "than Packing margin (denser packings of elongated "
+                        "shapes).");
+      prm.declare_entry("Packing attempts",
+                        "1000",
+                        Patterns::Integer(1),
+                        "Packing: draws per copy before the packing gives "
+                        "up (random sequential placement slows down near "
+                        "its jamming fraction).");
       prm.declare_entry("Random rotation",
                         "true",
                         Patterns::Bool(),
@@ -292,9 +333,12 @@ namespace ifem
                                + "Packing box: the lower corner "
                                  "must lie below the upper one");
         }
-      margin              = prm.get_double("Packing margin");
-      random_rotation     = prm.get_bool("Random rotation");
-      seed                = prm.get_integer("Seed");
+      margin          = prm.get_double("Packing margin");
+      overlap         = prm.get("Packing overlap") == "shape" ? Overlap::shape
+                                                              : Overlap::bounding;
+      attempts        = prm.get_integer("Packing attempts");
+      random_rotation = prm.get_bool("Random rotation");
+      seed            = prm.get_integer("Seed");
       per_cell_statistics = prm.get_bool("Statistics per cell");
       cluster_distance    = prm.get_double("Cluster distance");
       prm.leave_subsection();
@@ -311,11 +355,13 @@ namespace ifem
       const CopiesParameters<dim> defaults;
       if (fraction == 0
           && (!box.empty() || margin != defaults.margin
+              || overlap != defaults.overlap || attempts != defaults.attempts
               || random_rotation != defaults.random_rotation
               || seed != defaults.seed))
         throw InputError(section
-                         + "Packing box, Packing margin, Random "
-                           "rotation and Seed need Packing fraction");
+                         + "Packing box, Packing margin, Packing "
+                           "overlap, Packing attempts, Random rotation and "
+                           "Seed need Packing fraction");
       if (!active() && (per_cell_statistics || cluster_distance != 0))
         throw InputError(section
                          + "Statistics per cell and Cluster distance "
@@ -393,9 +439,11 @@ namespace ifem
           }
         return true;
       };
-      const double       min_distance = 2. * shape.radius + params.margin;
+      const double min_distance = 2. * shape.radius + params.margin;
+      const bool   by_shape
+        = params.overlap == CopiesParameters<dim>::Overlap::shape;
       const unsigned int n_angles     = dim == 2 ? 1 : 3;
-      const unsigned int max_attempts = 1000 * std::max(n, 1u);
+      const unsigned int max_attempts = params.attempts * std::max(n, 1u);
       unsigned int       attempts     = 0;
       std::mt19937_64    rng(params.seed);
       while (placed.size() < n && attempts < max_attempts)
@@ -412,7 +460,8 @@ namespace ifem
             }
           bool free = true;
           for (const auto &q : placed)
-            if (q.position.distance(p.position) < min_distance)
+            if (by_shape ? shape.too_close(q, p, params.margin)
+                         : q.position.distance(p.position) < min_distance)
               {
                 free = false;
                 break;
@@ -424,10 +473,11 @@ namespace ifem
         throw InputError(
           entry + " = " + std::to_string(params.fraction) + ": placed "
           + std::to_string(placed.size()) + " of " + std::to_string(n)
-          + " copies in " + std::to_string(attempts)
-          + " attempts (bounding radius " + std::to_string(shape.radius)
-          + " plus Packing margin); lower the fraction or the "
-            "margin");
+          + " copies in " + std::to_string(attempts) + " attempts ("
+          + (by_shape ? std::string("shapes")
+                      : "bounding radius " + std::to_string(shape.radius))
+          + " plus Packing margin); lower the fraction or the margin, or "
+            "raise Packing attempts");
       return placed;
     }
 

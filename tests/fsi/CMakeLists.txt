@@ -380,7 +380,7 @@ ifem_add_prm_test(NAME fsi_copies_angles PRM ${_copies}
   EXPECT_FAILURE "disc/Copies/Angles: 1 angles for 3 positions")
 ifem_add_prm_test(NAME fsi_copies_unused_seed PRM ${_copies}
   ARGS --set "disc/Copies/Seed=3"
-  EXPECT_FAILURE "disc/Copies/Packing box, Packing margin, Random rotation and Seed need Packing fraction")
+  EXPECT_FAILURE "disc/Copies/Packing box, Packing margin, Packing overlap, Packing attempts, Random rotation and Seed need Packing fraction")
 ifem_add_prm_test(NAME fsi_copies_monitor_points PRM ${_copies}
   ARGS --set "disc/Solid/Monitor points=P : 0, 0"
   EXPECT_FAILURE "disc/Solid/Monitor points: a solid with copies has none")

@@ -15,7 +15,12 @@
 // - a packing to 0.3 of the box with a seed: ceil(0.3 / |disc|) copies,
 //   no two bounding circles closer than 2R, all nodes in the box; the
 //   centroids and first nodes are printed (the stored output is the same
-//   for 1 and 2 ranks).
+//   for 1 and 2 ranks);
+// - a packing of a 0.2 x 0.1 rectangle to 0.35 with `Packing overlap =
+//   shape` (margin 0.02): all ceil(0.35 / 0.02) copies placed, no node of
+//   one inside another (each copy's frame from its nodes' second moment),
+//   nodes of two copies at least the margin apart, and denser than the
+//   bounding circles allow (some of them meet).
 #include <ifem/base/statistics.h>
 #include <ifem/fsi/fsi_problem.h>
 #include <ifem/solid/solid.h>
@@ -245,6 +250,83 @@ namespace
     ifem_tests::check("no overlap", closest >= 0.2 - 1e-12);
     ifem_tests::check("inside the box", lo >= 0 && hi <= 1);
   }
+
+  /**
+   * The long axis of the copy @p i of the rectangle: the eigenvector of the
+   * nodes' second moment about their centroid with the larger eigenvalue.
+   */
+  Tensor<1, 2>
+  long_axis(Problem &p, const unsigned int i, const Point<2> &c)
+  {
+    double xx = 0, xy = 0, yy = 0;
+    for (const auto &x : p.get_solid(i).reference_positions())
+      {
+        xx += (x[0] - c[0]) * (x[0] - c[0]);
+        xy += (x[0] - c[0]) * (x[1] - c[1]);
+        yy += (x[1] - c[1]) * (x[1] - c[1]);
+      }
+    const double angle = 0.5 * std::atan2(2 * xy, xx - yy);
+    return Tensor<1, 2>({std::cos(angle), std::sin(angle)});
+  }
+
+  void
+  test_shape_packing()
+  {
+    // a 0.2 x 0.1 rectangle: its bounding circles (R = 0.1118) jam near
+    // 0.55 of the box in circles, 0.28 in rectangles
+    ParameterHandler prm;
+    auto             p
+      = make(prm,
+             {{"disc/Mesh/Grid generator", "hyper_rectangle"},
+              {"disc/Mesh/Grid arguments", "-0.1, -0.05 : 0.1, 0.05 : false"},
+              {"disc/Mesh/Global refinements", "2"},
+              {"disc/Copies/Positions", ""},
+              {"disc/Copies/Packing fraction", "0.35"},
+              {"disc/Copies/Packing overlap", "shape"},
+              {"disc/Copies/Packing margin", "0.02"},
+              {"disc/Copies/Packing attempts", "20000"},
+              {"disc/Copies/Seed", "3"}});
+    const unsigned int        n = std::ceil(0.35 / 0.02 - 1e-9);
+    std::vector<Point<2>>     centroid;
+    std::vector<Tensor<1, 2>> axis;
+    for (unsigned int i = 0; i < p->n_solids(); ++i)
+      {
+        centroid.emplace_back(integrals(*p, i).centroid);
+        axis.push_back(long_axis(*p, i, centroid.back()));
+      }
+    // inside: deeper than 1e-12 in both directions of the other's frame
+    unsigned int inside = 0, circles_meet = 0;
+    double       closest_nodes = 1e9;
+    for (unsigned int i = 0; i < p->n_solids(); ++i)
+      for (unsigned int j = 0; j < p->n_solids(); ++j)
+        if (i != j)
+          {
+            if (j < i
+                && centroid[i].distance(centroid[j])
+                     < 2 * std::hypot(0.1, 0.05))
+              ++circles_meet;
+            const Tensor<1, 2> normal({-axis[j][1], axis[j][0]});
+            for (const auto &x : p->get_solid(i).reference_positions())
+              {
+                const Tensor<1, 2> r = x - centroid[j];
+                if (std::abs(r * axis[j]) < 0.1 - 1e-12
+                    && std::abs(r * normal) < 0.05 - 1e-12)
+                  ++inside;
+                for (const auto &y : p->get_solid(j).reference_positions())
+                  closest_nodes = std::min(closest_nodes, x.distance(y));
+              }
+          }
+    std::cout << std::setprecision(6) << "shape packing: " << p->n_solids()
+              << " rectangles (expected " << n << "), nodes inside another "
+              << inside << ", pairs whose bounding circles meet "
+              << circles_meet << ", closest nodes of two copies "
+              << closest_nodes << std::endl;
+    ifem_tests::check("the count reaches the fraction", p->n_solids() == n);
+    ifem_tests::check("no node inside another copy", inside == 0);
+    ifem_tests::check("nodes of two copies at least the margin apart",
+                      closest_nodes >= 0.02 - 1e-12);
+    ifem_tests::check("denser than bounding circles allow", circles_meet > 0);
+  }
 } // namespace
 
 int
@@ -261,5 +343,6 @@ main(int argc, char **argv)
   test_list();
   test_clusters_and_warning();
   test_packing();
+  test_shape_packing();
   return ifem_tests::exit_code();
 }

@@ -43,6 +43,18 @@ namespace ifem
       std::vector<Point<dim>> box;
       /** `Packing margin`: added to the sum of two bounding radii. */
       double margin = 0;
+      /** `Packing overlap`: the test of two copies against each other. */
+      enum class Overlap
+      {
+        /** Bounding circles (spheres) plus the margin. */
+        bounding,
+        /** The shapes themselves, their boundary vertices the margin apart. */
+        shape
+      };
+      /** `Packing overlap`. */
+      Overlap overlap = Overlap::bounding;
+      /** `Packing attempts`: draws per copy before giving up. */
+      unsigned int attempts = 1000;
       /** `Random rotation`: draw the copies' angles too. */
       bool random_rotation = true;
       /** `Seed` of std::mt19937_64. */
@@ -79,11 +91,14 @@ namespace ifem
      * Positions` if two copies overlap (a boundary vertex of one lies in
      * the other) or a copy is not inside the fluid domain. A packing:
      * copies drawn one after the other, position uniform in the packing
-     * box and angles uniform in [0, 2 pi), each rejected if its bounding
-     * circle (sphere about the centroid, plus the margin) meets a placed
-     * one's or the copy is not inside both the box and the fluid domain,
+     * box and angles uniform in [0, 2 pi), each rejected if it is too
+     * close to a placed one (Overlap::bounding: its bounding circle or
+     * sphere about the centroid, plus the margin, meets the other's;
+     * Overlap::shape: a boundary vertex of one lies in the other, or two
+     * boundary vertices are closer than the margin) or the copy is not
+     * inside both the box and the fluid domain,
      * until ceil(fraction |box| / |shape|) copies are placed (InputError
-     * after 1000 attempts per copy). Everything is drawn in the same order
+     * after `attempts` draws per copy). Everything is drawn in the same order
      * on every rank from the seed: the same copies on any rank count.
      */
     template <int dim>
