@@ -250,6 +250,40 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
   ARGS ${_aggregate} --rate 3 --min-clusters 3
     --set "Output/Output directory=output-rbc-aggregate-3")
 
+# The effective viscosity of a suspension against the shear rate
+# (prm/rbc_suspension_shear.prm, the paper's Fig. 13; doc/fsi_scenes.md,
+# "A suspension in shear"; label benchmark, ~16 h for all runs): 24
+# Evans-Fung cells at 40 % area fraction, packed with seed 1, run to the
+# strain 6 at each rate, with and without the Morse potential; mu_eff
+# averaged over the strains 2-6 (each run appends a line to
+# rbc_suspension.csv). Then the shape of Fig. 13 with the potential: mu_eff
+# falls with the rate, the drop from 0.5 to 3 1/s is at least half the drop
+# from 0.125 to 24 1/s, and at 24 1/s mu_eff is within 5 % of the run
+# without the potential.
+set(_suspension_csv ${CMAKE_CURRENT_BINARY_DIR}/rbc_suspension.csv)
+foreach(_rate 0.125 0.25 0.5 1 3 6 24)
+  foreach(_potential with without)
+    set(_flag)
+    if(_potential STREQUAL "without")
+      set(_flag --no-potential 1)
+    endif()
+    ifem_add_test(NAME scenes_rbc_suspension_${_rate}_${_potential}
+      SOURCE rbc_suspension.cc COMPONENTS fsi PROGRAM scenes_rbc_suspension
+      LABELS benchmark TIMEOUT 36000
+      ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_suspension_shear.prm --rate ${_rate}
+        ${_flag} --result ${_suspension_csv}
+        --set "Output/Write fields=false"
+        --set "Output/Output directory=output-rbc-suspension-${_rate}-${_potential}")
+    set_tests_properties(scenes_rbc_suspension_${_rate}_${_potential}
+      PROPERTIES FIXTURES_SETUP scenes_rbc_suspension_runs)
+  endforeach()
+endforeach()
+ifem_add_test(NAME scenes_rbc_suspension_curve SOURCE rbc_suspension.cc
+  COMPONENTS fsi PROGRAM scenes_rbc_suspension LABELS benchmark
+  ARGS --check ${_suspension_csv})
+set_tests_properties(scenes_rbc_suspension_curve PROPERTIES
+  FIXTURES_REQUIRED scenes_rbc_suspension_runs)
+
 # Normal and sickle cells through a contraction (prm/rbc_contraction.prm,
 # prm/rbc_contraction_sickle.prm; doc/fsi_scenes.md, section 10): every
 # normal cell's centroid passes the throat within the run, and the sickle
