@@ -92,31 +92,55 @@ namespace ifem
             , grad_phi_p(dofs_per_cell)
             , supg_test(dofs_per_cell)
             , d_convection(dofs_per_cell)
-            , dr_m(dofs_per_cell)
+            , local(dofs_per_cell)
         {
           for (unsigned int k = 0; k < dofs_per_cell; ++k)
-            if (fe.system_to_component_index(k).first == dim)
-              pressure_shapes.push_back(k);
+            {
+              component.push_back(fe.system_to_component_index(k).first);
+              if (component.back() == dim)
+                pressure_shapes.push_back(k);
+            }
         }
 
-        /** The fields at the quadrature points of @p cell. */
+        /**
+         * The fields at the quadrature points of @p cell. Each vector's
+         * cell values are read once (a ghosted Trilinos vector looks every
+         * index up) and evaluated from there.
+         */
         void
         reinit(const typename DoFHandler<dim>::active_cell_iterator &cell,
                const Fields<dim>                                    &fields)
         {
           fe_values.reinit(cell);
-          const auto &v = fe_values[velocities];
-          v.get_function_values(*fields.evaluation_point, u);
-          v.get_function_gradients(*fields.evaluation_point, grad_u);
-          v.get_function_laplacians(*fields.evaluation_point, lap_u);
-          fe_values[pressure].get_function_values(*fields.evaluation_point, p);
-          fe_values[pressure].get_function_gradients(*fields.evaluation_point,
-                                                     grad_p);
-          v.get_function_values(*fields.stabilization_point, u_stab);
+          const auto &v  = fe_values[velocities];
+          const auto &pv = fe_values[pressure];
+          cell->get_dof_values(*fields.evaluation_point,
+                               local.begin(),
+                               local.end());
+          v.get_function_values_from_local_dof_values(local, u);
+          v.get_function_gradients_from_local_dof_values(local, grad_u);
+          v.get_function_laplacians_from_local_dof_values(local, lap_u);
+          pv.get_function_values_from_local_dof_values(local, p);
+          pv.get_function_gradients_from_local_dof_values(local, grad_p);
+          if (fields.stabilization_point != fields.evaluation_point)
+            {
+              cell->get_dof_values(*fields.stabilization_point,
+                                   local.begin(),
+                                   local.end());
+              v.get_function_values_from_local_dof_values(local, u_stab);
+            }
+          else
+            u_stab = u;
           if (fields.old_solution)
             {
-              v.get_function_values(*fields.old_solution, u_old);
-              v.get_function_values(*fields.older_solution, u_older);
+              cell->get_dof_values(*fields.old_solution,
+                                   local.begin(),
+                                   local.end());
+              v.get_function_values_from_local_dof_values(local, u_old);
+              cell->get_dof_values(*fields.older_solution,
+                                   local.begin(),
+                                   local.end());
+              v.get_function_values_from_local_dof_values(local, u_older);
             }
           if (fields.body_force)
             fields.body_force->vector_value_list(
@@ -128,20 +152,24 @@ namespace ifem
           diameter       = cell->diameter();
         }
 
-        /** The shape functions at quadrature point @p q, and the gradients
-            of the scalar Q1 functions (the pressure's). */
+        /** The shape functions at quadrature point @p q (their Laplacians
+            only @p with_laplacians: the Jacobian's), and the gradients of
+            the scalar Q1 functions (the pressure's). */
         void
-        reinit_shape_functions(const unsigned int q)
+        reinit_shape_functions(const unsigned int q, const bool with_laplacians)
         {
           const auto &v = fe_values[velocities];
           for (unsigned int k = 0; k < dofs_per_cell; ++k)
             {
-              phi_u[k]                  = v.value(k, q);
-              grad_phi_u[k]             = v.gradient(k, q);
-              div_phi_u[k]              = v.divergence(k, q);
-              const Tensor<3, dim> hess = v.hessian(k, q);
-              for (unsigned int c = 0; c < dim; ++c)
-                lap_phi_u[k][c] = trace(hess[c]);
+              phi_u[k]      = v.value(k, q);
+              grad_phi_u[k] = v.gradient(k, q);
+              div_phi_u[k]  = v.divergence(k, q);
+              if (with_laplacians)
+                {
+                  const Tensor<3, dim> hess = v.hessian(k, q);
+                  for (unsigned int c = 0; c < dim; ++c)
+                    lap_phi_u[k][c] = trace(hess[c]);
+                }
               phi_p[k]      = fe_values[pressure].value(k, q);
               grad_phi_p[k] = fe_values[pressure].gradient(k, q);
             }
@@ -156,9 +184,11 @@ namespace ifem
         FEFaceValues<dim>                fe_face_values;
         const unsigned int               n_q;
         const unsigned int               dofs_per_cell;
-        std::vector<unsigned int>        pressure_shapes;
-        double                           diameter       = 0;
-        bool                             has_body_force = false;
+        /** The one nonzero component of each shape function. */
+        std::vector<unsigned int> component;
+        std::vector<unsigned int> pressure_shapes;
+        double                    diameter       = 0;
+        bool                      has_body_force = false;
 
         // the fields at the quadrature points
         std::vector<Tensor<1, dim>> u, u_old, u_older, u_stab;
@@ -180,9 +210,11 @@ namespace ifem
         std::vector<double>         phi_p;
         std::vector<Tensor<1, dim>> grad_phi_p;
         std::vector<Tensor<1, dim>> scalar_grads;
-        /** (u.grad) phi_u, rho (a_0 phi_u + (u.grad) phi_u + (phi_u.grad)
-            u) and the strong residual r_M linearized in direction phi. */
-        std::vector<Tensor<1, dim>> supg_test, d_convection, dr_m;
+        /** (u.grad) phi_u and rho (a_0 phi_u + (u.grad) phi_u +
+            (phi_u.grad) u). */
+        std::vector<Tensor<1, dim>> supg_test, d_convection;
+        /** One vector's values on the cell. */
+        std::vector<double> local;
       };
       /** The state, tau and the strong residual at one quadrature point. */
       template <int dim>
@@ -195,6 +227,23 @@ namespace ifem
             for a term switched off) and their derivatives in u. */
         double         tau, tau_s, tau_p, tau_c;
         Tensor<1, dim> dtau_du, dtau_c_du;
+      };
+
+      /**
+       * Row i of the Jacobian at one quadrature point as the factors of the
+       * trial quantities of column j: J_ij = convection . dc_j + strong .
+       * (grad psi_j - mu lap phi_j) + value . phi_j + divergence div phi_j
+       * + pressure psi_j + gradient : grad phi_j, with dc_j = rho (a_0
+       * phi_j + (u.grad) phi_j + (phi_j.grad) u) the linearized inertia and
+       * psi_j the pressure shape function. A shape function of the Q1^dim x
+       * Q1 system has one nonzero component, which the pairing uses.
+       */
+      template <int dim>
+      struct TestSide
+      {
+        Tensor<1, dim> convection, strong, value;
+        Tensor<2, dim> gradient;
+        double         divergence = 0, pressure = 0;
       };
 
       /**
@@ -325,10 +374,11 @@ namespace ifem
       /**
        * @name The terms of the residual and the Jacobian
        *
-       * Each adds its part of the residual of test function i (and of the
-       * Jacobian entry (i, j)) at one quadrature point to @p r (@p a), in a
-       * fixed order: Galerkin with the time term, SUPG, PSPG, LSIC, the
-       * d tau/du block.
+       * Each adds its part of the residual of test function i at one
+       * quadrature point to @p r, and its part of the Jacobian's row i to
+       * the test side @p t (TestSide: what row i pairs with each trial
+       * quantity of column j), in a fixed order: Galerkin with the time
+       * term, SUPG, PSPG, LSIC, the d tau/du block.
        */
       /** @{ */
 
@@ -353,13 +403,12 @@ namespace ifem
       galerkin_jacobian(const Coefficients     &coef,
                         const CellScratch<dim> &s,
                         const unsigned int      i,
-                        const unsigned int      j,
-                        double                 &a)
+                        TestSide<dim>          &t)
       {
-        a += s.d_convection[j] * s.phi_u[i];
-        a += coef.mu * scalar_product(s.grad_phi_u[j], s.grad_phi_u[i]);
-        a -= s.phi_p[j] * s.div_phi_u[i];
-        a += s.phi_p[i] * s.div_phi_u[j];
+        t.convection += s.phi_u[i];
+        t.gradient += coef.mu * s.grad_phi_u[i];
+        t.pressure -= s.div_phi_u[i];
+        t.divergence += s.phi_p[i];
       }
 
       /** (tau (u.grad) v, r_M) */
@@ -379,12 +428,11 @@ namespace ifem
       supg_jacobian(const PointData<dim>   &pt,
                     const CellScratch<dim> &s,
                     const unsigned int      i,
-                    const unsigned int      j,
-                    double                 &a)
+                    TestSide<dim>          &t)
       {
-        a += pt.tau_s
-             * (s.supg_test[i] * s.dr_m[j]
-                + (s.grad_phi_u[i] * s.phi_u[j]) * pt.r_m);
+        t.convection += pt.tau_s * s.supg_test[i];
+        t.strong += pt.tau_s * s.supg_test[i];
+        t.value += pt.tau_s * (pt.r_m * s.grad_phi_u[i]);
       }
 
       /** (tau/rho grad q, r_M) */
@@ -405,10 +453,10 @@ namespace ifem
                     const PointData<dim>   &pt,
                     const CellScratch<dim> &s,
                     const unsigned int      i,
-                    const unsigned int      j,
-                    double                 &a)
+                    TestSide<dim>          &t)
       {
-        a += pt.tau_p / coef.rho * s.grad_phi_p[i] * s.dr_m[j];
+        t.convection += pt.tau_p / coef.rho * s.grad_phi_p[i];
+        t.strong += pt.tau_p / coef.rho * s.grad_phi_p[i];
       }
 
       /** (rho tau_LSIC div u, div v) */
@@ -427,10 +475,9 @@ namespace ifem
       lsic_jacobian(const PointData<dim>   &pt,
                     const CellScratch<dim> &s,
                     const unsigned int      i,
-                    const unsigned int      j,
-                    double                 &a)
+                    TestSide<dim>          &t)
       {
-        a += pt.tau_c * s.div_phi_u[j] * s.div_phi_u[i];
+        t.divergence += pt.tau_c * s.div_phi_u[i];
       }
 
       /** The terms of d tau_LSIC/du and d tau_SUPG/du (zero unless
@@ -441,15 +488,12 @@ namespace ifem
                               const PointData<dim>   &pt,
                               const CellScratch<dim> &s,
                               const unsigned int      i,
-                              const unsigned int      j,
-                              double                 &a)
+                              TestSide<dim>          &t)
       {
-        a += (pt.dtau_c_du * s.phi_u[j]) * pt.div_u * s.div_phi_u[i];
-        const double dtau = pt.dtau_du * s.phi_u[j];
-        if (dtau != 0.)
-          a += dtau
-               * ((coef.supg ? s.supg_test[i] * pt.r_m : 0.)
-                  + (coef.pspg ? s.grad_phi_p[i] * pt.r_m / coef.rho : 0.));
+        t.value += pt.div_u * s.div_phi_u[i] * pt.dtau_c_du;
+        t.value += ((coef.supg ? s.supg_test[i] * pt.r_m : 0.)
+                    + (coef.pspg ? s.grad_phi_p[i] * pt.r_m / coef.rho : 0.))
+                   * pt.dtau_du;
       }
       /** @} */
 
@@ -467,20 +511,16 @@ namespace ifem
         for (unsigned int q = 0; q < s.n_q; ++q)
           {
             const double JxW = s.fe_values.JxW(q);
-            s.reinit_shape_functions(q);
+            s.reinit_shape_functions(q, assemble_matrix);
             evaluate_point(coef, s, q, pt);
             for (unsigned int k = 0; k < s.dofs_per_cell; ++k)
               s.supg_test[k] = s.grad_phi_u[k] * pt.u;
             if (assemble_matrix)
               for (unsigned int k = 0; k < s.dofs_per_cell; ++k)
-                {
-                  s.d_convection[k]
-                    = coef.rho
-                      * (coef.a0 * s.phi_u[k] + s.grad_phi_u[k] * pt.u
-                         + pt.grad_u * s.phi_u[k]);
-                  s.dr_m[k] = s.d_convection[k] - coef.mu * s.lap_phi_u[k]
-                              + s.grad_phi_p[k];
-                }
+                s.d_convection[k]
+                  = coef.rho
+                    * (coef.a0 * s.phi_u[k] + s.grad_phi_u[k] * pt.u
+                       + pt.grad_u * s.phi_u[k]);
 
             for (unsigned int i = 0; i < s.dofs_per_cell; ++i)
               {
@@ -493,14 +533,24 @@ namespace ifem
 
                 if (!assemble_matrix)
                   continue;
+                TestSide<dim> t;
+                galerkin_jacobian(coef, s, i, t);
+                supg_jacobian(pt, s, i, t);
+                pspg_jacobian(coef, pt, s, i, t);
+                lsic_jacobian(pt, s, i, t);
+                if (coef.differentiate_tau)
+                  tau_derivative_jacobian(coef, pt, s, i, t);
                 for (unsigned int j = 0; j < s.dofs_per_cell; ++j)
                   {
-                    double a = 0;
-                    galerkin_jacobian(coef, s, i, j, a);
-                    supg_jacobian(pt, s, i, j, a);
-                    pspg_jacobian(coef, pt, s, i, j, a);
-                    lsic_jacobian(pt, s, i, j, a);
-                    tau_derivative_jacobian(coef, pt, s, i, j, a);
+                    const unsigned int c = s.component[j];
+                    const double       a
+                      = c < dim ? t.convection * s.d_convection[j]
+                                    - coef.mu * t.strong[c] * s.lap_phi_u[j][c]
+                                    + t.value[c] * s.phi_u[j][c]
+                                    + t.divergence * s.div_phi_u[j]
+                                    + t.gradient[c] * s.grad_phi_u[j][c]
+                                : t.strong * s.grad_phi_p[j]
+                                    + t.pressure * s.phi_p[j];
                     cell_matrix(i, j) += a * JxW;
                   }
               }

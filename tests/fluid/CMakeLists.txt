@@ -190,3 +190,7 @@ ifem_add_test(NAME fluid_brownian_run SOURCE brownian.cc COMPONENTS base fluid
   PROGRAM fluid_brownian MPI 2 ARGS run NUMDIFF_REL 1e-10)
 ifem_add_test(NAME fluid_brownian_bad_input SOURCE brownian.cc COMPONENTS base fluid
   PROGRAM fluid_brownian ARGS bad_input)
+# The fluid's assembly per cell, residual alone and with the Jacobian, 2d
+# (128 x 128) and 3d (32^3) (doc/benchmarks.md, "Fluid assembly"; a
+# measurement: it checks only that both give the same residual).
+ifem_add_test(NAME fluid_assembly_cost SOURCE assembly_cost.cc COMPONENTS base fluid LABELS benchmark)
