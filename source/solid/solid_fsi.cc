@@ -216,9 +216,13 @@ namespace ifem
       Vector<double>                                       &force,
       FullMatrix<double>                                   *tangent) const
     {
-      FEValues<dim> fv(fe,
-                       quadrature_formula,
-                       update_gradients | update_JxW_values);
+      if (!cell_terms_values)
+        cell_terms_values
+          = std::make_unique<FEValues<dim>>(fe,
+                                            quadrature_formula,
+                                            update_gradients
+                                              | update_JxW_values);
+      FEValues<dim> &fv = *cell_terms_values;
       fv.reinit(cell);
       const FEValuesExtractors::Vector     disp(0);
       const unsigned int                   n_dofs = fe.n_dofs_per_cell();

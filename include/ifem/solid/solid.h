@@ -665,7 +665,11 @@ namespace ifem
       FESystem<dim>                        fe;
       DoFHandler<dim>                      dof_handler;
       QGauss<dim>                          quadrature_formula;
-      QGauss<dim - 1>                      face_quadrature_formula;
+      /** elastic_cell_terms()' FEValues, made on its first call: the
+          implicit coupling calls it per cell in every Newton iteration,
+          and an FEValues costs more to build than to use. */
+      mutable std::unique_ptr<FEValues<dim>> cell_terms_values;
+      QGauss<dim - 1>                        face_quadrature_formula;
       IndexSet                       locally_owned_dofs, locally_relevant_dofs;
       AffineConstraints<double>      hanging_node_constraints;
       AffineConstraints<double>      newton_constraints;
