@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The four-cell aggregate's cluster count against the sheared strain, one
-line per run (doc/fsi_scenes.md, section 9).
+line per run (doc/blood_scenes.md, section 2).
 
     tools/plot_rbc_aggregate.py LABEL:RATE=RUN_DIR ... [--png FILE] [--csv FILE]
 

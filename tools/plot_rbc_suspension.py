@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The effective viscosity of the red blood cell suspension against the shear
-rate (doc/fsi_scenes.md section 12, the paper's Fig. 13).
+rate (doc/blood_scenes.md section 4, the paper's Fig. 13).
 
     tools/plot_rbc_suspension.py RESULT.csv [--mu 1.2e-3]
         [--out doc/figures/rbc_suspension_viscosity.png]

@@ -191,7 +191,7 @@ ifem_add_test(NAME scenes_evans_fung_mesh SOURCE evans_fung_mesh.cc
 # forms, the crescent's area the Evans-Fung cell's.
 ifem_add_test(NAME scenes_vessel_mesh SOURCE vessel_mesh.cc COMPONENTS base)
 
-# A deformable cell in simple shear (prm/cell_in_shear.prm; doc/fsi_scenes.md,
+# A deformable cell in simple shear (prm/cell_in_shear.prm; doc/blood_scenes.md,
 # "A deformable cell in simple shear"): the Taylor deformation D and the
 # inclination over the last quarter of the run against small-deformation
 # theory, D -> Ca (2d), (5/4) Ca (3d), 45 degrees, within 5 % and 3
@@ -216,8 +216,8 @@ ifem_add_test(NAME scenes_cell_in_shear SOURCE cell_in_shear.cc
 # ... and 3d (prm/cell_in_shear_3d.prm, label benchmark: 7.5 fluid cells
 # per diameter, the sphere 448 cells, dt 1 / (10 gammadot), 15 steps to
 # gammadot t = 1.5, ~40 min, 4.8 GB): D within 5 % of (5/4) Ca, 45 +- 3
-# degrees. It fails: D = 0.04534 (+45 %), 41.8 degrees (doc/fsi_scenes.md,
-# section 8, "3d").
+# degrees. It fails: D = 0.04534 (+45 %), 41.8 degrees (doc/blood_scenes.md,
+# section 1, "3d").
 ifem_add_test(NAME scenes_cell_in_shear_3d SOURCE cell_in_shear.cc
   COMPONENTS fsi PROGRAM scenes_cell_in_shear LABELS benchmark TIMEOUT 14400
   ARGS ${CMAKE_SOURCE_DIR}/prm/cell_in_shear_3d.prm
@@ -225,7 +225,7 @@ ifem_add_test(NAME scenes_cell_in_shear_3d SOURCE cell_in_shear.cc
 
 
 # A four-cell aggregate in shear (prm/rbc_aggregate_shear.prm;
-# doc/fsi_scenes.md, "A four-cell aggregate in shear"): the .prm's pair
+# doc/blood_scenes.md, "A four-cell aggregate in shear"): the .prm's pair
 # potential integrated over a flat membrane has the minimum gap 0.49 um and
 # the depth 3e-3 pN/um of Zhang, Johnson & Popel's membrane potential (to
 # 1e-3) ...
@@ -238,7 +238,7 @@ ifem_add_test(NAME scenes_rbc_aggregate_potential SOURCE rbc_aggregate.cc
 # resolved rouleau turns slowly and splits only after strain 7.75, then
 # closes up again while its cells slide): one cluster throughout at
 # gammadot = 0.25 1/s, at least three at some step at 3 1/s, the paper's
-# dispersal (doc/fsi_scenes.md section 9).
+# dispersal (doc/blood_scenes.md section 2).
 set(_aggregate ${CMAKE_SOURCE_DIR}/prm/rbc_aggregate_shear.prm --strain 10
   --window-from 6 --every 0.25 --set "Output/Write fields=false")
 ifem_add_test(NAME scenes_rbc_aggregate_0.25 SOURCE rbc_aggregate.cc
@@ -251,8 +251,8 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
     --set "Output/Output directory=output-rbc-aggregate-3")
 
 # The effective viscosity of a suspension against the shear rate
-# (prm/rbc_suspension_shear.prm, the paper's Fig. 13; doc/fsi_scenes.md,
-# "A suspension in shear"; label benchmark, ~16 h for all runs): 24
+# (prm/rbc_suspension_shear.prm, the paper's Fig. 13; doc/blood_scenes.md,
+# "A red blood cell suspension in shear"; label benchmark, ~8 h for all runs): 24
 # Evans-Fung cells at 40 % area fraction, packed with seed 1, run to the
 # strain 6 at each rate, with and without the Morse potential; mu_eff
 # averaged over the strains 2-6 (each run appends a line to
@@ -285,12 +285,12 @@ set_tests_properties(scenes_rbc_suspension_curve PROPERTIES
   FIXTURES_REQUIRED scenes_rbc_suspension_runs)
 
 # Normal and sickle cells through a contraction (prm/rbc_contraction.prm,
-# prm/rbc_contraction_sickle.prm; doc/fsi_scenes.md, section 10): every
+# prm/rbc_contraction_sickle.prm; doc/blood_scenes.md, section 3): every
 # normal cell's centroid passes the throat within the run, and the sickle
 # case's mean flow rate over the last quarter of the run is below half the
 # normal case's (label benchmark, ~10 min): the pair of normal cells jams
 # the taper for ~2 s and passes at t = 5.0 and 5.27 s, the ratio is 0.15
-# (doc/fsi_scenes.md, section 10).
+# (doc/blood_scenes.md, section 3).
 ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
   COMPONENTS fsi LABELS benchmark TIMEOUT 7200
   ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_contraction.prm

@@ -4,7 +4,7 @@
 // theory for an elastic particle in Stokes flow: the Taylor deformation
 // D = (L - B) / (L + B) -> Ca in 2d and (5/4) Ca in 3d, Ca = mu gammadot /
 // G, and the long axis at 45 degrees to the flow (Goddard & Miller, J.
-// Fluid Mech. 28 (1967) 657; doc/fsi_scenes.md, section 8).
+// Fluid Mech. 28 (1967) 657; doc/blood_scenes.md, section 1).
 //   cell_in_shear PRM [--rtol R] [--angle-tol A] [--expect D:RTOL]
 //                     [--set ...]
 // runs the .prm and takes D and the inclination as their means over the

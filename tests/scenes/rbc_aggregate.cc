@@ -165,7 +165,7 @@ main(int argc, char **argv)
               << " pN/um (" << zjp_depth << ")" << std::endl;
   ifem_tests::check_close("minimum gap (um)", g_min, zjp_gap, 1e-3 * zjp_gap);
   ifem_tests::check_close("depth / D_Z", depth / zjp_depth, 1., 1e-3);
-  // the two profiles, for doc/fsi_scenes.md
+  // the two profiles, for doc/blood_scenes.md
   const Morse zjp{zjp_depth, zjp_gap, morse.beta, morse.rc};
   if (root)
     std::cout << "ifem's morse with r0 = " << zjp_gap
