@@ -252,7 +252,7 @@ ifem_add_test(NAME scenes_rbc_aggregate_3 SOURCE rbc_aggregate.cc
 
 # The effective viscosity of a suspension against the shear rate
 # (prm/rbc_suspension_shear.prm, the paper's Fig. 13; doc/blood_scenes.md,
-# "A red blood cell suspension in shear"; label benchmark, ~8 h for all runs): 24
+# "A red blood cell suspension in shear"; label benchmark, ~9 h for all runs): 24
 # Evans-Fung cells at 40 % area fraction, packed with seed 1, run to the
 # strain 6 at each rate, with and without the Morse potential; mu_eff
 # averaged over the strains 2-6 (each run appends a line to
