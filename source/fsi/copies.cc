@@ -248,8 +248,9 @@ namespace ifem
       prm.declare_entry("Packing margin",
                         "0",
                         Patterns::Double(0.),
-                        "The least gap between two packed copies' bounding "
-                        "circles (spheres).");
+                        "The least gap between two packed copies: between "
+                        "their bounding circles (spheres), or with Packing "
+                        "overlap = shape between their boundary vertices.");
       prm.declare_entry("Packing overlap",
                         "bounding",
                         Patterns::Selection("bounding|shape"),
@@ -442,10 +443,11 @@ namespace ifem
       const double min_distance = 2. * shape.radius + params.margin;
       const bool   by_shape
         = params.overlap == CopiesParameters<dim>::Overlap::shape;
-      const unsigned int n_angles     = dim == 2 ? 1 : 3;
-      const unsigned int max_attempts = params.attempts * std::max(n, 1u);
-      unsigned int       attempts     = 0;
-      std::mt19937_64    rng(params.seed);
+      const unsigned int n_angles = dim == 2 ? 1 : 3;
+      const std::size_t  max_attempts
+        = std::size_t(params.attempts) * std::max(n, 1u);
+      std::size_t     attempts = 0;
+      std::mt19937_64 rng(params.seed);
       while (placed.size() < n && attempts < max_attempts)
         {
           ++attempts;
