@@ -26,8 +26,8 @@
 #include <iomanip>
 #include <iostream>
 
-#include "../fsi/common.h"
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
@@ -43,21 +43,6 @@ namespace
     prm.leave_subsection();
     prm.leave_subsection();
     return Utilities::string_to_double(Utilities::split_string_list(v, ';')[0]);
-  }
-
-  /** The box height of `Mesh/Grid arguments` (subdivided_hyper_rectangle). */
-  double
-  box_height(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Mesh");
-    const auto parts
-      = Utilities::split_string_list(prm.get("Grid arguments"), ':');
-    prm.leave_subsection();
-    const auto lower
-      = Utilities::string_to_double(Utilities::split_string_list(parts[1]));
-    const auto upper
-      = Utilities::string_to_double(Utilities::split_string_list(parts[2]));
-    return upper[1] - lower[1];
   }
 
   double
@@ -110,7 +95,7 @@ main(int argc, char **argv)
   prm.leave_subsection();
   const double gammadot = (wall_velocity(prm, "Boundary condition 2")
                            - wall_velocity(prm, "Boundary condition 1"))
-                          / box_height(prm);
+                          / ifem_tests::box_height(prm);
   const double Ca     = mu * gammadot / G;
   const double theory = (dim == 2 ? 1. : 1.25) * Ca;
 

@@ -17,9 +17,6 @@
 // value): `--clusters N` exactly N at every step of the window,
 // `--min-clusters N` at least N at some step of it (a split rouleau may
 // close up again while its cells slide along each other).
-#include <ifem/base/parameters.h>
-#include <ifem/fsi/fsi_problem.h>
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
@@ -31,8 +28,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "../fsi/common.h"
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
@@ -104,28 +101,8 @@ namespace
     return m;
   }
 
-  /** The box height of `Mesh/Grid arguments` (subdivided_hyper_rectangle). */
-  double
-  box_height(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Mesh");
-    const auto parts
-      = Utilities::split_string_list(prm.get("Grid arguments"), ':');
-    prm.leave_subsection();
-    const auto lower
-      = Utilities::string_to_double(Utilities::split_string_list(parts[1]));
-    const auto upper
-      = Utilities::string_to_double(Utilities::split_string_list(parts[2]));
-    return upper[1] - lower[1];
-  }
-
-  double
-  option(const ifem_tests::Options &options,
-         const std::string         &key,
-         const double               fallback)
-  {
-    return options[key].empty() ? fallback : std::stod(options[key][0]);
-  }
+  using ifem_tests::box_height;
+  using ifem_tests::option;
 } // namespace
 
 int
@@ -147,13 +124,8 @@ main(int argc, char **argv)
   const double every       = option(options, "--every", 0.5);
 
   // The .prm as the run would read it, for the potential, H and dt.
-  std::ifstream      in(argv[1]);
-  std::ostringstream text;
-  text << in.rdbuf();
   ParameterHandler given;
-  ifem::declare_top_level_parameters(given);
-  ifem::fsi::FSIProblem<2>::declare_parameters(given, text.str());
-  ifem::parse_parameters(given, text.str(), argv[1], options.overrides);
+  ifem_tests::read_fsi_parameters(argv[1], options.overrides, given);
 
   const Morse  morse = read_morse(given);
   const double g_min = morse.flat_minimum();
@@ -182,28 +154,18 @@ main(int argc, char **argv)
   given.enter_subsection("Time stepping");
   const double prm_dt = given.get_double("Time step");
   given.leave_subsection();
-  const double rate = option(options, "--rate", 0.25);
-  const double H    = box_height(given);
-  const double U0   = rate * H / 2;
-  const double dt   = std::min(prm_dt, strain_step / rate);
-  auto        &o    = options.overrides;
-  const auto   s    = [](const double v) {
-    std::ostringstream t;
-    t << std::setprecision(10) << v;
-    return t.str();
-  };
-  o.emplace_back("Boundary conditions/Boundary condition 1/Velocity",
-                 s(-U0) + "; 0");
-  o.emplace_back("Boundary conditions/Boundary condition 2/Velocity",
-                 s(U0) + "; 0");
-  o.emplace_back("Time stepping/Time step", s(dt));
-  o.emplace_back("Time stepping/End time", s(strain / rate));
+  const double rate  = option(options, "--rate", 0.25);
+  const double H     = box_height(given);
+  const double U0    = rate * H / 2;
+  const double dt    = std::min(prm_dt, strain_step / rate);
+  const auto   shear = ifem_tests::shear_overrides(U0, dt, strain / rate);
+  options.overrides.insert(options.overrides.end(), shear.begin(), shear.end());
   if (root)
     std::cout << "gammadot = " << rate << " 1/s, U_0 = " << U0
               << " um/s, dt = " << dt << " s, to gammadot t = " << strain
               << std::endl;
 
-  const auto c = ifem_tests::run_prm_file(argv[1], o, true);
+  const auto c = ifem_tests::run_prm_file(argv[1], options.overrides, true);
   if (!root || c.empty())
     return ifem_tests::exit_code();
 

@@ -27,23 +27,15 @@
 #include <map>
 #include <string>
 
-#include "../fsi/common.h"
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
 namespace
 {
   using Columns = std::map<std::string, std::vector<double>>;
-
-  double
-  option(const ifem_tests::Options &options,
-         const std::string         &key,
-         const double               fallback)
-  {
-    const auto v = options[key];
-    return v.empty() ? fallback : std::stod(v.back());
-  }
+  using ifem_tests::option;
 
   /** The mean of flux_out over the rows with time >= (1 - f) t_end. */
   double

@@ -20,9 +20,6 @@
 //   from the lowest to the highest rate;
 // - at the highest rate it is within m (default 0.05) of the run without
 //   the potential (the aggregation no longer counts).
-#include <ifem/base/parameters.h>
-#include <ifem/fsi/fsi_problem.h>
-
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
@@ -36,62 +33,29 @@
 #include <sstream>
 #include <string>
 
-#include "../fsi/common.h"
 #include "../tests.h"
+#include "common.h"
 
 using namespace dealii;
 
 namespace
 {
-  double
-  option(const ifem_tests::Options &options,
-         const std::string         &key,
-         const double               fallback)
-  {
-    return options[key].empty() ? fallback : std::stod(options[key][0]);
-  }
-
-  std::string
-  text(const double v)
-  {
-    std::ostringstream t;
-    t << std::setprecision(10) << v;
-    return t.str();
-  }
-
-  /** The box height of `Mesh/Grid arguments` (subdivided_hyper_rectangle). */
-  double
-  box_height(ParameterHandler &prm)
-  {
-    prm.enter_subsection("Mesh");
-    const auto parts
-      = Utilities::split_string_list(prm.get("Grid arguments"), ':');
-    prm.leave_subsection();
-    const auto lower
-      = Utilities::string_to_double(Utilities::split_string_list(parts[1]));
-    const auto upper
-      = Utilities::string_to_double(Utilities::split_string_list(parts[2]));
-    return upper[1] - lower[1];
-  }
+  using ifem_tests::box_height;
+  using ifem_tests::option;
 
   int
   run(const std::string &prm_file, ifem_tests::Options &options)
   {
-    const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    const double rate        = option(options, "--rate", 0.25);
-    const double strain      = option(options, "--strain", 6.);
-    const double window      = option(options, "--window-from", 2.);
+    const bool   root   = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    const double rate   = option(options, "--rate", 0.25);
+    const double strain = option(options, "--strain", 6.);
+    const double window = option(options, "--window-from", 2.);
     const double strain_step = option(options, "--strain-step", 1. / 80);
     const bool   potential   = options["--no-potential"].empty();
 
     // the .prm as the run reads it, for H and dt
-    std::ifstream      in(prm_file);
-    std::ostringstream prm_text;
-    prm_text << in.rdbuf();
     ParameterHandler given;
-    ifem::declare_top_level_parameters(given);
-    ifem::fsi::FSIProblem<2>::declare_parameters(given, prm_text.str());
-    ifem::parse_parameters(given, prm_text.str(), prm_file, options.overrides);
+    ifem_tests::read_fsi_parameters(prm_file, options.overrides, given);
     given.enter_subsection("Time stepping");
     const double prm_dt = given.get_double("Time step");
     given.leave_subsection();
@@ -99,15 +63,10 @@ namespace
     const double U0 = rate * H / 2;
     const double dt = std::min(prm_dt, strain_step / rate);
 
-    auto &o = options.overrides;
-    o.insert(o.begin(),
-             {{"Boundary conditions/Boundary condition 1/Velocity",
-               text(-U0) + "; 0"},
-              {"Boundary conditions/Boundary condition 2/Velocity",
-               text(U0) + "; 0"},
-              {"Time stepping/Time step", text(dt)},
-              {"Time stepping/End time", text(strain / rate)},
-              {"Output/Checkpoint interval", "50"}});
+    auto &o     = options.overrides;
+    auto  shear = ifem_tests::shear_overrides(U0, dt, strain / rate);
+    shear.emplace_back("Output/Checkpoint interval", "50");
+    o.insert(o.begin(), shear.begin(), shear.end());
     if (!potential)
       o.insert(o.begin(), {"Interactions/Terms", ""});
     if (!options["--restart"].empty())
@@ -115,18 +74,18 @@ namespace
     if (root)
       std::cout << "gammadot = " << rate << " 1/s, U_0 = " << U0
                 << " um/s, dt = " << dt << " s, to gammadot t = " << strain
-                << (potential ? ", with" : ", without")
-                << " the potential" << std::endl;
+                << (potential ? ", with" : ", without") << " the potential"
+                << std::endl;
 
     const auto c = ifem_tests::run_prm_file(prm_file, o, true);
     if (!root || c.empty())
       return ifem_tests::exit_code();
 
-    const auto &time   = ifem_tests::csv_column(c, "time");
-    const auto &mu_eff = ifem_tests::csv_column(c, "mu_eff");
-    double      next   = 0;
-    unsigned int n     = 0;
-    double sum = 0, sum2 = 0, least = 1e300, most = -1e300;
+    const auto  &time   = ifem_tests::csv_column(c, "time");
+    const auto  &mu_eff = ifem_tests::csv_column(c, "mu_eff");
+    double       next   = 0;
+    unsigned int n      = 0;
+    double       sum = 0, sum2 = 0, least = 1e300, most = -1e300;
     for (unsigned int k = 0; k < time.size(); ++k)
       {
         const double s = rate * time[k];
@@ -157,19 +116,19 @@ namespace
     const double std_dev
       = std::sqrt(std::max(0., (sum2 - n * mean * mean) / (n - 1)));
     ifem_tests::check("mu_eff is finite", std::isfinite(mean));
-    std::cout << std::setprecision(6) << "mu_eff over gammadot t in ["
-              << window << ", " << strain << "]: mean " << mean << ", std "
-              << std_dev << ", " << least << " to " << most << " (" << n
-              << " steps)" << std::endl;
+    std::cout << std::setprecision(6) << "mu_eff over gammadot t in [" << window
+              << ", " << strain << "]: mean " << mean << ", std " << std_dev
+              << ", " << least << " to " << most << " (" << n << " steps)"
+              << std::endl;
     for (const auto &file : options["--result"])
       {
         const bool    fresh = !std::ifstream(file).good();
         std::ofstream out(file, std::ios::app);
         if (fresh)
           out << "rate,potential,mean,std,min,max,samples\n";
-        out << std::setprecision(8) << rate << "," << potential << ","
-            << mean << "," << std_dev << "," << least << "," << most << ","
-            << n << "\n";
+        out << std::setprecision(8) << rate << "," << potential << "," << mean
+            << "," << std_dev << "," << least << "," << most << "," << n
+            << "\n";
       }
     return ifem_tests::exit_code();
   }
@@ -186,7 +145,7 @@ namespace
     const double match     = option(options, "--high-rate-match", 0.05);
     // the last line per (rate, potential)
     std::map<bool, std::map<double, Mean>> curve;
-    const auto c = ifem_tests::read_csv(file);
+    const auto                             c = ifem_tests::read_csv(file);
     const auto rate = ifem_tests::csv_column(c, "rate");
     const auto pot  = ifem_tests::csv_column(c, "potential");
     const auto mean = ifem_tests::csv_column(c, "mean");
@@ -197,8 +156,7 @@ namespace
       {
         std::cout << (p ? "with" : "without") << " the potential:";
         for (const auto &[r, m] : curve[p])
-          std::cout << "  " << r << ": " << m.mean << " (" << m.std_dev
-                    << ")";
+          std::cout << "  " << r << ": " << m.mean << " (" << m.std_dev << ")";
         std::cout << std::endl;
       }
     const auto &with = curve[true];
@@ -208,30 +166,33 @@ namespace
                              && with.count(3.)))
       return ifem_tests::exit_code();
     for (auto it = with.begin(); std::next(it) != with.end(); ++it)
-      ifem_tests::check("mu_eff falls from " + text(it->first) + " to "
-                          + text(std::next(it)->first) + " 1/s ("
-                          + text(it->second.mean) + " -> "
-                          + text(std::next(it)->second.mean) + ")",
-                        std::next(it)->second.mean < it->second.mean);
+      ifem_tests::check(
+        "mu_eff falls from " + ifem_tests::number_text(it->first) + " to "
+          + ifem_tests::number_text(std::next(it)->first) + " 1/s ("
+          + ifem_tests::number_text(it->second.mean) + " -> "
+          + ifem_tests::number_text(std::next(it)->second.mean) + ")",
+        std::next(it)->second.mean < it->second.mean);
     const double whole = with.begin()->second.mean - with.rbegin()->second.mean;
     const double mid   = with.at(0.5).mean - with.at(3.).mean;
     std::cout << "drop 0.5 -> 3 1/s: " << mid << " of " << whole << " ("
               << mid / whole << ")" << std::endl;
-    ifem_tests::check("the drop from 0.5 to 3 1/s (" + text(mid)
-                        + ") is at least " + text(half_drop)
-                        + " of the whole drop (" + text(whole) + ")",
+    ifem_tests::check("the drop from 0.5 to 3 1/s ("
+                        + ifem_tests::number_text(mid) + ") is at least "
+                        + ifem_tests::number_text(half_drop)
+                        + " of the whole drop ("
+                        + ifem_tests::number_text(whole) + ")",
                       mid >= half_drop * whole);
     const double top     = with.rbegin()->first;
     const auto   without = curve[false].find(top);
-    if (ifem_tests::check("a run without the potential at " + text(top)
-                            + " 1/s",
+    if (ifem_tests::check("a run without the potential at "
+                            + ifem_tests::number_text(top) + " 1/s",
                           without != curve[false].end()))
       {
         const double ratio = with.rbegin()->second.mean / without->second.mean;
         std::cout << "at " << top << " 1/s: with / without the potential "
                   << ratio << std::endl;
         ifem_tests::check_close("mu_eff with / without the potential at "
-                                  + text(top) + " 1/s",
+                                  + ifem_tests::number_text(top) + " 1/s",
                                 ratio,
                                 1.,
                                 match);
