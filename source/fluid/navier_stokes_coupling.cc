@@ -212,37 +212,50 @@ namespace ifem
       TrilinosWrappers::MPI::Vector owned_point(owned_dofs, comm);
       owned_point    = evaluation_point;
       coupling_state = owned_point;
-      std::vector<CouplingBlock> blocks;
-      coupling_term->blocks(coupling_state, assemble_matrix, blocks);
+      // Blocks with a low-rank part are kept for assemble_low_rank(),
+      // which numbers the columns of all ranks; only their dofs and
+      // low-rank factors are needed there.
+      std::vector<CouplingBlock> low_rank_blocks;
+      coupling_term->blocks(coupling_state,
+                            assemble_matrix,
+                            [&](CouplingBlock &b) {
+                              distribute_coupling_block(b, assemble_matrix);
+                              if (assemble_matrix && b.low_rank_u.n() + b.low_rank_v.n() > 0)
+                                {
+                                  CouplingBlock kept;
+                                  kept.dofs = std::move(b.dofs);
+                                  kept.low_rank_u = std::move(b.low_rank_u);
+                                  kept.low_rank_v = std::move(b.low_rank_v);
+                                  low_rank_blocks.push_back(std::move(kept));
+                                }
+                            });
       if (assemble_matrix)
-        assemble_low_rank(blocks);
-      FullMatrix<double> minus_jacobian;
-      for (const auto &b : blocks)
+        assemble_low_rank(low_rank_blocks);
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::distribute_coupling_block(CouplingBlock &b,
+                                                 const bool     assemble_matrix)
+    {
+      AssertThrow(b.force.size() == b.dofs.size(),
+                  ExcMessage("CouplingBlock: force has "
+                             + std::to_string(b.force.size()) + " entries for "
+                             + std::to_string(b.dofs.size()) + " DoFs"));
+      if (assemble_matrix && b.jacobian.m() > 0)
         {
-          AssertThrow(b.force.size() == b.dofs.size(),
-                      ExcMessage("CouplingBlock: force has "
-                                 + std::to_string(b.force.size())
-                                 + " entries for "
-                                 + std::to_string(b.dofs.size()) + " DoFs"));
-          if (assemble_matrix && b.jacobian.m() > 0)
-            {
-              AssertThrow(b.jacobian.m() == b.dofs.size()
-                            && b.jacobian.n() == b.dofs.size(),
-                          ExcMessage("CouplingBlock: jacobian is not "
-                                     "dofs x dofs"));
-              minus_jacobian = b.jacobian;
-              minus_jacobian *= -1.;
-              coupling_constraints.distribute_local_to_global(minus_jacobian,
-                                                              b.force,
-                                                              b.dofs,
-                                                              system_matrix,
-                                                              system_rhs);
-            }
-          else
-            coupling_constraints.distribute_local_to_global(b.force,
-                                                            b.dofs,
-                                                            system_rhs);
+          AssertThrow(b.jacobian.m() == b.dofs.size()
+                        && b.jacobian.n() == b.dofs.size(),
+                      ExcMessage("CouplingBlock: jacobian is not "
+                                 "dofs x dofs"));
+          b.jacobian *= -1.; // the Newton matrix gets minus d force / d u
+          coupling_constraints.distribute_local_to_global(
+            b.jacobian, b.force, b.dofs, system_matrix, system_rhs);
         }
+      else
+        coupling_constraints.distribute_local_to_global(b.force,
+                                                        b.dofs,
+                                                        system_rhs);
     }
 
     template <int dim>
@@ -322,6 +335,8 @@ namespace ifem
   template std::vector<std::vector<types::global_dof_index>>                  \
   NavierStokes<dim>::gather_coupling_groups(const CouplingTerm<dim> &) const; \
   template void NavierStokes<dim>::update_coupling_sparsity();                \
+  template void NavierStokes<dim>::distribute_coupling_block(                 \
+    CouplingBlock &, const bool);                                             \
   template void NavierStokes<dim>::assemble_coupling_term(                    \
     const TrilinosWrappers::MPI::Vector &,                                    \
     const bool);                                                              \

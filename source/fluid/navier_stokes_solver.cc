@@ -3,6 +3,8 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/fluid/navier_stokes.h>
 
+#include "direct_solver.h"
+
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
@@ -120,25 +122,21 @@ namespace ifem
       if (params.linear_solver == LS::direct)
         {
           // The factorization is kept, so that a reused Jacobian costs
-          // only the forward and backward substitution.
+          // only the forward and backward substitution; a new Jacobian on
+          // the same pattern keeps the symbolic factorization.
           const bool factorize = new_matrix || !direct_solver;
           if (factorize)
             {
-              direct_solver.reset();
-              direct_control = std::make_unique<SolverControl>(1, 0);
-              TrilinosWrappers::SolverDirect::AdditionalData data(
-                false,
-                params.direct_solver_type);
-              direct_solver = std::make_unique<TrilinosWrappers::SolverDirect>(
-                *direct_control,
-                data);
-              Timer factorization;
-              direct_solver->initialize(system_matrix);
+              if (!direct_solver)
+                direct_solver
+                  = std::make_shared<DirectSolver>(params.direct_solver_type);
+              direct_solver->factorize(system_matrix);
               if (params.verbose)
                 pcout << "    direct: " << system_matrix.m() << " rows, nnz "
                       << system_matrix.n_nonzero_elements()
-                      << ", factorization " << factorization.wall_time() << " s"
-                      << std::endl;
+                      << ", factorization " << direct_solver->symbolic_time
+                      << " s symbolic + " << direct_solver->numeric_time
+                      << " s numeric" << std::endl;
             }
           Timer substitution;
           direct_solver->solve(update, rhs);

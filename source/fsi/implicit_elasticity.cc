@@ -102,13 +102,15 @@ namespace ifem
 
     template <int dim>
     void
-    ImplicitElasticity<dim>::blocks(const TrilinosWrappers::MPI::Vector &u,
-                                    const bool                         jacobian,
-                                    std::vector<fluid::CouplingBlock> &out)
+    ImplicitElasticity<dim>::blocks(
+      const TrilinosWrappers::MPI::Vector              &u,
+      const bool                                        jacobian,
+      const std::function<void(fluid::CouplingBlock &)> &add)
     {
       inverted_message.clear();
-      Vector<double>     f_e, u_e, v_e;
-      FullMatrix<double> K_e, KW;
+      Vector<double>       f_e, u_e, v_e;
+      FullMatrix<double>   K_e, KW;
+      fluid::CouplingBlock b;
       for (auto &s : solids)
         {
           for (const auto &cd : s.cells)
@@ -137,7 +139,6 @@ namespace ifem
                                    + " inverts at a Newton iterate (J = "
                                    + std::to_string(jmin) + ")";
 
-              fluid::CouplingBlock b;
               b.dofs = cd.fluid_dofs;
               b.force.reinit(n_cols);
               cd.W.Tvmult(b.force, f_e);
@@ -151,7 +152,7 @@ namespace ifem
                   cd.W.Tmmult(b.jacobian, KW);
                   b.jacobian *= -s.c;
                 }
-              out.push_back(std::move(b));
+              add(b);
             }
         }
     }

@@ -315,9 +315,10 @@ namespace ifem
 
     template <int dim>
     void
-    RigidConstraint<dim>::blocks(const TrilinosWrappers::MPI::Vector &u,
-                                 const bool                           jacobian,
-                                 std::vector<fluid::CouplingBlock>   &out)
+    RigidConstraint<dim>::blocks(
+      const TrilinosWrappers::MPI::Vector              &u,
+      const bool                                        jacobian,
+      const std::function<void(fluid::CouplingBlock &)> &add)
     {
       if (!is_root)
         return;
@@ -349,7 +350,7 @@ namespace ifem
               b.low_rank_u = e.modes_u;
               b.low_rank_v = e.modes_v;
             }
-          out.push_back(std::move(b));
+          add(b);
           if (!jacobian)
             continue;
           // the sparse part, one block per node and component: -k_a phi_p
@@ -365,7 +366,7 @@ namespace ifem
                 for (unsigned int p = 0; p < nw.size(); ++p)
                   for (unsigned int q = 0; q < nw.size(); ++q)
                     node.jacobian(p, q) = -e.k[a] * nw[p].second * nw[q].second;
-                out.push_back(std::move(node));
+                add(node);
               }
         }
     }

@@ -124,9 +124,9 @@ namespace
     }
 
     void
-    blocks(const TrilinosWrappers::MPI::Vector &u,
-           const bool                           jacobian,
-           std::vector<CouplingBlock>          &out) override
+    blocks(const TrilinosWrappers::MPI::Vector        &u,
+           const bool                                  jacobian,
+           const std::function<void(CouplingBlock &)> &add) override
     {
       for (unsigned int g = 0; g < groups.size(); ++g)
         if (g % n_ranks == rank)
@@ -163,10 +163,10 @@ namespace
                     diagonal.force.reinit(1);
                     diagonal.jacobian.reinit(1, 1);
                     diagonal.jacobian(0, 0) = -s;
-                    out.push_back(diagonal);
+                    add(diagonal);
                   }
               }
-            out.push_back(b);
+            add(b);
           }
     }
 

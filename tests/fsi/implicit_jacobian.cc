@@ -159,7 +159,9 @@ namespace
     TrilinosWrappers::MPI::Vector u_all(ns.locally_owned_dofs(), all, comm);
     u_all = u0;
     std::vector<ifem::fluid::CouplingBlock> blocks;
-    term.blocks(u_all, true, blocks);
+    term.blocks(u_all, true, [&](ifem::fluid::CouplingBlock &b) {
+      blocks.push_back(b);
+    });
     ifem_tests::check(tag + "no inverted element", term.inverted().empty());
     const unsigned int n_blocks = Utilities::MPI::sum(blocks.size(), comm);
     ifem_tests::check(

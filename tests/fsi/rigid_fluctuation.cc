@@ -75,7 +75,9 @@ namespace
       ifem::fsi::RigidConstraint<dim> rc;
       rc.add_solid(transfer, x, w, kappa, temperature, dt, {seed, 11u});
       std::vector<ifem::fluid::CouplingBlock> out;
-      rc.blocks(u, true, out);
+      rc.blocks(u, true, [&](ifem::fluid::CouplingBlock &b) {
+        out.push_back(b);
+      });
       return out;
     };
 

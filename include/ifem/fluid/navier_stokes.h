@@ -32,6 +32,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -121,12 +122,16 @@ namespace ifem
        * each assembly (residual: @p jacobian false, the jacobian members may
        * stay empty). Every block must be returned by exactly one rank (any
        * rank: the fluid writes into non-owned rows and communicates them).
-       * @p out arrives empty.
+       * Each block is handed to @p add as soon as it is made, which
+       * condenses it into the fluid's matrix and right-hand side (and may
+       * take its contents): a term with many large blocks, such as the
+       * implicit elastic force of a 3d solid, never holds them all at
+       * once.
        */
       virtual void
-      blocks(const TrilinosWrappers::MPI::Vector &u,
-             const bool                           jacobian,
-             std::vector<CouplingBlock>          &out)
+      blocks(const TrilinosWrappers::MPI::Vector       &u,
+             const bool                                 jacobian,
+             const std::function<void(CouplingBlock &)> &add)
         = 0;
     };
 
@@ -156,6 +161,7 @@ namespace ifem
      */
     template <int dim>
     class BlockSchurPreconditioner;
+    class DirectSolver;
 
     template <int dim>
     class NavierStokes
@@ -498,6 +504,12 @@ namespace ifem
       assemble_coupling_term(
         const TrilinosWrappers::MPI::Vector &evaluation_point,
         const bool                           assemble_matrix);
+      /** One block's force (and, if @p assemble_matrix, minus its
+          jacobian, negated in place) condensed into system_rhs (and
+          system_matrix). */
+      void
+      distribute_coupling_block(CouplingBlock &block,
+                                const bool     assemble_matrix);
       /** The blocks' low-rank parts, condensed into low_rank_u and
           low_rank_v (collective); called with every assembled matrix. */
       void
@@ -586,8 +598,7 @@ namespace ifem
       /** Kept for `Nonlinear solver/Jacobian reuse`: the factorization or
           the preconditioner of system_matrix, and the BDF coefficients
           it was assembled with. */
-      std::unique_ptr<SolverControl>                      direct_control;
-      std::unique_ptr<TrilinosWrappers::SolverDirect>     direct_solver;
+      std::shared_ptr<DirectSolver>                       direct_solver;
       std::unique_ptr<TrilinosWrappers::PreconditionBase> preconditioner;
       /** `Linear solver/Preconditioner = block` (navier_stokes_solver.cc). */
       std::shared_ptr<BlockSchurPreconditioner<dim>> block_preconditioner;

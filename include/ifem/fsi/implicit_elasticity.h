@@ -89,9 +89,9 @@ namespace ifem
       coupling_groups() const override;
 
       void
-      blocks(const TrilinosWrappers::MPI::Vector &u,
-             const bool                           jacobian,
-             std::vector<fluid::CouplingBlock>   &out) override;
+      blocks(const TrilinosWrappers::MPI::Vector              &u,
+             const bool                                        jacobian,
+             const std::function<void(fluid::CouplingBlock &)> &add) override;
 
       /**
        * d(u) = d_base + c I u of solid @p i (a complete DoF vector), from
