@@ -37,7 +37,7 @@ namespace ifem
                       Patterns::Anything(),
                       "A deal.II GridGenerator function name, one of "
                       "ifem's (dfg_3d_channel, turek_hron_channel, "
-                      "evans_fung, contraction, crescent, electrode_box: "
+                      "evans_fung, contraction, capillary, crescent, electrode_box: "
                       "include/ifem/base/mesh.h), or 'file' to read the "
                       "gmsh file of 'Mesh file'.");
     prm.declare_entry("Grid arguments",
@@ -308,6 +308,13 @@ namespace ifem
           vessel_mesh_from_arguments(tria,
                                      params.grid_generator,
                                      params.grid_arguments);
+      }
+    else if (params.grid_generator == "capillary")
+      {
+        if constexpr (dim != 3)
+          throw wrong_dimension("capillary", 3);
+        else
+          capillary_from_arguments(tria, params.grid_arguments);
       }
     else if (params.grid_generator == "electrode_box")
       electrode_box_from_arguments(tria, params.grid_arguments);

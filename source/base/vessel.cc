@@ -1,19 +1,22 @@
-// The vessel scenes' meshes: a channel with a smooth contraction and a
-// crescent (the sickle cell), each with the chart that keeps refinement on
-// its shape.
+// The vessel scenes' meshes: a channel with a smooth contraction (2d), a
+// round capillary with a throat (3d) and a crescent (the sickle cell), each
+// with the chart that keeps refinement on its shape.
 
 #include <ifem/base/exceptions.h>
 #include <ifem/base/vessel.h>
 
+#include <deal.II/base/derivative_form.h>
 #include <deal.II/base/utilities.h>
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/manifold.h>
+#include <deal.II/grid/manifold_lib.h>
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace ifem
@@ -81,6 +84,63 @@ namespace ifem
 
     private:
       const Point<2> origin;
+    };
+
+    /** (x, r, theta) -> (x, r s(x) cos theta, r s(x) sin theta), s =
+        width_at(x) / W: the straight tube onto the capillary. */
+    class CapillaryChart : public ChartManifold<3>
+    {
+    public:
+      explicit CapillaryChart(const ContractionShape &shape)
+          : ChartManifold<3>(Tensor<1, 3>({0., 0., 2 * numbers::PI}))
+          , shape(shape)
+      {}
+
+      std::unique_ptr<Manifold<3>>
+      clone() const override
+      {
+        return std::make_unique<CapillaryChart>(shape);
+      }
+
+      Point<3>
+      pull_back(const Point<3> &x) const override
+      {
+        const double r = std::hypot(x[1], x[2]);
+        return Point<3>(x[0], r / scale(x[0]), std::atan2(x[2], x[1]));
+      }
+
+      Point<3>
+      push_forward(const Point<3> &c) const override
+      {
+        const double r = c[1] * scale(c[0]);
+        return Point<3>(c[0], r * std::cos(c[2]), r * std::sin(c[2]));
+      }
+
+      DerivativeForm<1, 3, 3>
+      push_forward_gradient(const Point<3> &c) const override
+      {
+        const double s = scale(c[0]), h = 1e-6 * shape.length;
+        const double ds = (scale(c[0] + h) - scale(c[0] - h)) / (2 * h);
+        const double cs = std::cos(c[2]), sn = std::sin(c[2]);
+        DerivativeForm<1, 3, 3> J;
+        J[0][0] = 1;
+        J[1][0] = c[1] * ds * cs;
+        J[2][0] = c[1] * ds * sn;
+        J[1][1] = s * cs;
+        J[2][1] = s * sn;
+        J[1][2] = -c[1] * s * sn;
+        J[2][2] = c[1] * s * cs;
+        return J;
+      }
+
+    private:
+      double
+      scale(const double x) const
+      {
+        return shape.width_at(x) / shape.width;
+      }
+
+      const ContractionShape shape;
     };
 
     /** The numbers of the ','-separated @p text. */
@@ -164,6 +224,118 @@ namespace ifem
     tria.set_manifold(0, chart);
   }
 
+
+  namespace
+  {
+    /** The shape and the subdivisions of contraction (@p dim 2) or
+        capillary (@p dim 3) from their `Grid arguments`. */
+    std::pair<ContractionShape, std::vector<unsigned int>>
+    contraction_from_arguments(const std::string &arguments,
+                               const unsigned int dim)
+    {
+      const std::string name = dim == 2 ? "contraction" : "capillary";
+      const std::string usage
+        = dim == 2 ? "'L, W : w : throat start, throat end, "
+                     "taper : nx, ny' (e.g. 60, 12 : 3 : 28, 32, "
+                     "6 : 30, 6)"
+                   : "'L, W : w : throat start, throat end, "
+                     "taper : nx' (e.g. 40, 8 : 4.7 : 16, 26, 3 : "
+                     "10)";
+      const auto       parts = Utilities::split_string_list(arguments, ':');
+      ContractionShape shape;
+      std::vector<unsigned int> n = dim == 2 ? std::vector<unsigned int>{30, 6}
+                                             : std::vector<unsigned int>{10};
+      try
+        {
+          if (parts.size() > 4)
+            throw std::invalid_argument("more than four parts");
+          if (parts.size() > 0)
+            {
+              const auto a = numbers_of(parts[0]);
+              if (a.size() != 2)
+                throw std::invalid_argument("L, W");
+              shape.length = a[0];
+              shape.width  = a[1];
+            }
+          if (parts.size() > 1)
+            shape.throat_width = Utilities::string_to_double(parts[1]);
+          if (parts.size() > 2)
+            {
+              const auto a = numbers_of(parts[2]);
+              if (a.size() != 3)
+                throw std::invalid_argument("start, end, taper");
+              shape.throat_start = a[0];
+              shape.throat_end   = a[1];
+              shape.taper        = a[2];
+            }
+          if (parts.size() > 3)
+            {
+              const auto a = numbers_of(parts[3]);
+              if (a.size() != n.size())
+                throw std::invalid_argument("subdivisions");
+              for (unsigned int d = 0; d < n.size(); ++d)
+                n[d] = count_of(a[d]);
+            }
+        }
+      catch (const std::exception &)
+        {
+          throw InputError("Mesh/Grid arguments = '" + arguments + "': " + name
+                           + " takes " + usage);
+        }
+      const auto &s = shape;
+      if (!(s.width > 0 && s.throat_width > 0 && s.throat_width < s.width
+            && s.taper >= 0 && s.throat_start - s.taper >= 0
+            && s.throat_start <= s.throat_end
+            && s.throat_end + s.taper <= s.length))
+        throw InputError("Mesh/Grid arguments = '" + arguments + "': " + name
+                         + " needs 0 < w < W and 0 <= throat start - taper, "
+                           "throat start <= throat end, throat end + taper <= "
+                           "L");
+      return {shape, n};
+    }
+  } // namespace
+
+  void
+  capillary(Triangulation<3>       &tria,
+            const ContractionShape &shape,
+            const unsigned int      nx)
+  {
+    GridGenerator::subdivided_cylinder(tria,
+                                       nx,
+                                       shape.width / 2,
+                                       shape.length / 2);
+    tria.reset_all_manifolds();
+    const CapillaryChart chart(shape);
+    GridTools::transform(
+      [&](const Point<3> &p) {
+        const double s = shape.width_at(p[0] + shape.length / 2) / shape.width;
+        return Point<3>(p[0] + shape.length / 2, s * p[1], s * p[2]);
+      },
+      tria);
+    // cylinder ids: 0 the hull, 1 x = -L/2, 2 x = +L/2
+    tria.set_all_manifold_ids(1);
+    for (const auto &cell : tria.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary())
+          {
+            const auto id = face->boundary_id();
+            face->set_boundary_id(id == 1 ? 0 : id == 2 ? 1 : 2);
+            if (id == 0)
+              face->set_all_manifold_ids(0);
+          }
+    tria.set_manifold(0, chart);
+    TransfiniteInterpolationManifold<3> cells;
+    cells.initialize(tria);
+    tria.set_manifold(1, cells);
+  }
+
+  void
+  capillary_from_arguments(Triangulation<3> &tria, const std::string &arguments)
+  {
+    const auto [shape, n] = contraction_from_arguments(arguments, 3);
+    capillary(tria, shape, n[0]);
+  }
+
   void
   vessel_mesh_from_arguments(Triangulation<2>  &tria,
                              const std::string &name,
@@ -172,57 +344,8 @@ namespace ifem
     const auto parts = Utilities::split_string_list(arguments, ':');
     if (name == "contraction")
       {
-        ContractionShape shape;
-        unsigned int     nx = 30, ny = 6;
-        try
-          {
-            if (parts.size() > 4)
-              throw std::invalid_argument("more than four parts");
-            if (parts.size() > 0)
-              {
-                const auto a = numbers_of(parts[0]);
-                if (a.size() != 2)
-                  throw std::invalid_argument("L, W");
-                shape.length = a[0];
-                shape.width  = a[1];
-              }
-            if (parts.size() > 1)
-              shape.throat_width = Utilities::string_to_double(parts[1]);
-            if (parts.size() > 2)
-              {
-                const auto a = numbers_of(parts[2]);
-                if (a.size() != 3)
-                  throw std::invalid_argument("start, end, taper");
-                shape.throat_start = a[0];
-                shape.throat_end   = a[1];
-                shape.taper        = a[2];
-              }
-            if (parts.size() > 3)
-              {
-                const auto a = numbers_of(parts[3]);
-                if (a.size() != 2)
-                  throw std::invalid_argument("nx, ny");
-                nx = count_of(a[0]);
-                ny = count_of(a[1]);
-              }
-          }
-        catch (const std::exception &)
-          {
-            throw InputError(
-              "Mesh/Grid arguments = '" + arguments
-              + "': contraction takes 'L, W : w : throat start, throat end, "
-                "taper : nx, ny' (e.g. 60, 12 : 3 : 28, 32, 6 : 30, 6)");
-          }
-        const auto &s = shape;
-        if (!(s.width > 0 && s.throat_width > 0 && s.throat_width < s.width
-              && s.taper >= 0 && s.throat_start - s.taper >= 0
-              && s.throat_start <= s.throat_end
-              && s.throat_end + s.taper <= s.length))
-          throw InputError("Mesh/Grid arguments = '" + arguments
-                           + "': contraction needs 0 < w < W and 0 <= "
-                             "throat start - taper, throat start <= throat "
-                             "end, throat end + taper <= L");
-        contraction(tria, shape, nx, ny);
+        const auto [shape, n] = contraction_from_arguments(arguments, 2);
+        contraction(tria, shape, n[0], n[1]);
       }
     else if (name == "crescent")
       {

@@ -1,8 +1,8 @@
-#include "direct_solver.h"
-
 #include <ifem/base/exceptions.h>
 
 #include <deal.II/base/timer.h>
+
+#include "direct_solver.h"
 
 #include <Amesos.h>
 #include <Amesos_BaseSolver.h>
@@ -29,9 +29,10 @@ namespace ifem
     {
       const Epetra_CrsMatrix &A = matrix_in.trilinos_matrix();
       symbolic_time = numeric_time = 0.;
-      const bool same = solver && matrix == &A
-                        && n_nonzeros == static_cast<long long>(
-                             matrix_in.n_nonzero_elements());
+      const bool same
+        = solver && matrix == &A
+          && n_nonzeros
+               == static_cast<long long>(matrix_in.n_nonzero_elements());
       Timer timer;
       if (!same)
         {
@@ -48,18 +49,20 @@ namespace ifem
             mumps->SetICNTL(7, 0); // ICNTL(7) = 0: AMD
           const int ierr = solver->SymbolicFactorization();
           AssertThrow(ierr == 0,
-                      ExcMessage(type + ": the symbolic factorization "
-                                        "failed (error "
+                      ExcMessage(type
+                                 + ": the symbolic factorization "
+                                   "failed (error "
                                  + std::to_string(ierr) + ")"));
-          matrix     = &A;
-          n_nonzeros = matrix_in.n_nonzero_elements();
+          matrix        = &A;
+          n_nonzeros    = matrix_in.n_nonzero_elements();
           symbolic_time = timer.wall_time();
         }
       timer.restart();
       const int ierr = solver->NumericFactorization();
       AssertThrow(ierr == 0,
-                  ExcMessage(type + ": the numeric factorization failed "
-                                    "(error "
+                  ExcMessage(type
+                             + ": the numeric factorization failed "
+                               "(error "
                              + std::to_string(ierr)
                              + "; a singular Jacobian?)"));
       numeric_time = timer.wall_time();

@@ -53,7 +53,7 @@ namespace ifem
       const std::string                     type;
       std::unique_ptr<Epetra_LinearProblem> problem;
       std::unique_ptr<Amesos_BaseSolver>    solver;
-      const void                           *matrix = nullptr;
+      const void                           *matrix     = nullptr;
       long long                             n_nonzeros = -1;
     };
   } // namespace fluid

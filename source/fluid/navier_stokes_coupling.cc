@@ -220,10 +220,11 @@ namespace ifem
                             assemble_matrix,
                             [&](CouplingBlock &b) {
                               distribute_coupling_block(b, assemble_matrix);
-                              if (assemble_matrix && b.low_rank_u.n() + b.low_rank_v.n() > 0)
+                              if (assemble_matrix
+                                  && b.low_rank_u.n() + b.low_rank_v.n() > 0)
                                 {
                                   CouplingBlock kept;
-                                  kept.dofs = std::move(b.dofs);
+                                  kept.dofs       = std::move(b.dofs);
                                   kept.low_rank_u = std::move(b.low_rank_u);
                                   kept.low_rank_v = std::move(b.low_rank_v);
                                   low_rank_blocks.push_back(std::move(kept));
@@ -249,8 +250,11 @@ namespace ifem
                       ExcMessage("CouplingBlock: jacobian is not "
                                  "dofs x dofs"));
           b.jacobian *= -1.; // the Newton matrix gets minus d force / d u
-          coupling_constraints.distribute_local_to_global(
-            b.jacobian, b.force, b.dofs, system_matrix, system_rhs);
+          coupling_constraints.distribute_local_to_global(b.jacobian,
+                                                          b.force,
+                                                          b.dofs,
+                                                          system_matrix,
+                                                          system_rhs);
         }
       else
         coupling_constraints.distribute_local_to_global(b.force,
@@ -335,8 +339,8 @@ namespace ifem
   template std::vector<std::vector<types::global_dof_index>>                  \
   NavierStokes<dim>::gather_coupling_groups(const CouplingTerm<dim> &) const; \
   template void NavierStokes<dim>::update_coupling_sparsity();                \
-  template void NavierStokes<dim>::distribute_coupling_block(                 \
-    CouplingBlock &, const bool);                                             \
+  template void NavierStokes<dim>::distribute_coupling_block(CouplingBlock &, \
+                                                             const bool);     \
   template void NavierStokes<dim>::assemble_coupling_term(                    \
     const TrilinosWrappers::MPI::Vector &,                                    \
     const bool);                                                              \

@@ -3,8 +3,6 @@
 #include <ifem/base/exceptions.h>
 #include <ifem/fluid/navier_stokes.h>
 
-#include "direct_solver.h"
-
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
@@ -22,6 +20,7 @@
 #include <vector>
 
 #include "block_preconditioner.h"
+#include "direct_solver.h"
 
 namespace ifem
 {

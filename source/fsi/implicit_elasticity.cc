@@ -103,8 +103,8 @@ namespace ifem
     template <int dim>
     void
     ImplicitElasticity<dim>::blocks(
-      const TrilinosWrappers::MPI::Vector              &u,
-      const bool                                        jacobian,
+      const TrilinosWrappers::MPI::Vector               &u,
+      const bool                                         jacobian,
       const std::function<void(fluid::CouplingBlock &)> &add)
     {
       inverted_message.clear();

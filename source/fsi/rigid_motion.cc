@@ -316,8 +316,8 @@ namespace ifem
     template <int dim>
     void
     RigidConstraint<dim>::blocks(
-      const TrilinosWrappers::MPI::Vector              &u,
-      const bool                                        jacobian,
+      const TrilinosWrappers::MPI::Vector               &u,
+      const bool                                         jacobian,
       const std::function<void(fluid::CouplingBlock &)> &add)
     {
       if (!is_root)

@@ -185,10 +185,10 @@ ifem_add_test(NAME scenes_disc_turn SOURCE ${_checks}
 ifem_add_test(NAME scenes_evans_fung_mesh SOURCE evans_fung_mesh.cc
   COMPONENTS base)
 
-# The contraction scene's meshes (Mesh/Grid generator = contraction,
-# crescent): the walls and the crescent's boundary on the shape to
-# round-off at every level, the Q1 area converging at order 2 to the closed
-# forms, the crescent's area the Evans-Fung cell's.
+# The vessel scenes' meshes (Mesh/Grid generator = contraction, crescent,
+# capillary): the walls and the crescent's boundary on the shape to
+# round-off at every level, the Q1 area (volume) converging at order 2 to
+# the closed forms, the crescent's area the Evans-Fung cell's.
 ifem_add_test(NAME scenes_vessel_mesh SOURCE vessel_mesh.cc COMPONENTS base)
 
 # A deformable cell in simple shear (prm/cell_in_shear.prm; doc/blood_scenes.md,
@@ -215,11 +215,11 @@ ifem_add_test(NAME scenes_cell_in_shear SOURCE cell_in_shear.cc
     --set "Output/Write fields=false" --expect 0.02486:1e-3)
 # ... and 3d (prm/cell_in_shear_3d.prm, label benchmark: 7.5 fluid cells
 # per diameter, the sphere 448 cells, dt 1 / (10 gammadot), 15 steps to
-# gammadot t = 1.5, ~40 min, 4.8 GB): D within 5 % of (5/4) Ca, 45 +- 3
+# gammadot t = 1.5, MUMPS, ~4 min, 1.7 GB): D within 5 % of (5/4) Ca, 45 +- 3
 # degrees. It fails: D = 0.04534 (+45 %), 41.8 degrees (doc/blood_scenes.md,
 # section 1, "3d").
 ifem_add_test(NAME scenes_cell_in_shear_3d SOURCE cell_in_shear.cc
-  COMPONENTS fsi PROGRAM scenes_cell_in_shear LABELS benchmark TIMEOUT 14400
+  COMPONENTS fsi PROGRAM scenes_cell_in_shear LABELS benchmark TIMEOUT 3600
   ARGS ${CMAKE_SOURCE_DIR}/prm/cell_in_shear_3d.prm
     --set "Output/Write fields=false")
 

@@ -17,7 +17,13 @@
 //    Evans-Fung cross-section's pi R^2 (C0/2 + C1/8 + C2/16) = 13.628 um^2
 //    (R = 3.91 um, to 1e-4 relative: the .prm's sickle cell has the normal
 //    cell's area).
-// 3. Malformed or impossible arguments and 3d are refused by name.
+// 3. The capillary 40, 8 : 4.7 : 16, 26, 3 : 10 (3d, diameters): at every
+//    level every wall vertex (id 2) lies at w(x)/2 from the axis to
+//    round-off, the throat's vertices are 4.7 across, outlet area = inlet
+//    area, every cell has positive volume, and the Q1 volume and inlet
+//    area converge at order 2 to pi int w(x)^2/4 dx (Gauss) and pi W^2/4.
+// 4. Malformed or impossible arguments and the wrong dimension are
+//    refused by name.
 #include <ifem/base/exceptions.h>
 #include <ifem/base/mesh.h>
 #include <ifem/base/vessel.h>
@@ -179,6 +185,98 @@ namespace
                             0.15);
   }
 
+  void
+  check_capillary()
+  {
+    ifem::ContractionShape shape;
+    shape.length       = 40;
+    shape.width        = 8;
+    shape.throat_width = 4.7;
+    shape.throat_start = 16;
+    shape.throat_end   = 26;
+    shape.taper        = 3;
+    // pi int w(x)^2 / 4 dx by Gauss over the pieces where w is smooth
+    const QGauss<1> gauss(20);
+    double          exact = 0;
+    for (const auto &[a, b] : std::vector<std::pair<double, double>>{{0, 13},
+                                                                     {13, 16},
+                                                                     {16, 26},
+                                                                     {26, 29},
+                                                                     {29, 40}})
+      for (unsigned int q = 0; q < gauss.size(); ++q)
+        {
+          const double w = shape.width_at(a + (b - a) * gauss.point(q)[0]);
+          exact += numbers::PI * w * w / 4 * (b - a) * gauss.weight(q);
+        }
+    const double disc = numbers::PI * 16;
+    std::cout << std::setprecision(12) << "capillary: volume " << exact
+              << std::endl;
+
+    ifem::MeshParameters params;
+    params.grid_generator = "capillary";
+    params.grid_arguments = "40, 8 : 4.7 : 16, 26, 3 : 10";
+    std::vector<double> volume_errors, inlet_errors;
+    for (const unsigned int level : {0, 1, 2, 3})
+      {
+        params.global_refinements = level;
+        Triangulation<3> tria;
+        ifem::create_mesh(tria, params);
+        double residual = 0, min_measure = 1e300, throat = 1e300;
+        std::map<types::boundary_id, double> areas;
+        for (const auto &cell : tria.active_cell_iterators())
+          {
+            min_measure = std::min(min_measure, cell->measure());
+            for (const auto &face : cell->face_iterators())
+              if (face->at_boundary())
+                {
+                  areas[face->boundary_id()] += face->measure();
+                  if (face->boundary_id() == 2)
+                    for (const auto v : face->vertex_indices())
+                      {
+                        const Point<3> x = face->vertex(v);
+                        const double   r = std::hypot(x[1], x[2]);
+                        residual
+                          = std::max(residual,
+                                     std::abs(r - shape.width_at(x[0]) / 2));
+                        if (x[0] >= 16 && x[0] <= 26)
+                          throat = std::min(throat, 2 * r);
+                      }
+                }
+          }
+        volume_errors.push_back(std::abs(GridTools::volume(tria) - exact));
+        inlet_errors.push_back(std::abs(areas[0] - disc));
+        std::cout << "capillary level " << level << ": "
+                  << tria.n_active_cells() << " cells, volume error "
+                  << std::setprecision(3) << volume_errors.back()
+                  << ", inlet area error " << inlet_errors.back() << ", outlet "
+                  << areas[1] - areas[0] << " from the inlet, wall residual "
+                  << residual << ", throat diameter " << std::setprecision(10)
+                  << throat << std::endl;
+        ifem_tests::check_close("capillary wall on the shape",
+                                residual,
+                                0,
+                                1e-12);
+        ifem_tests::check_close("capillary throat diameter",
+                                throat,
+                                4.7,
+                                1e-12);
+        ifem_tests::check_close("outlet = inlet", areas[1], areas[0], 1e-12);
+        ifem_tests::check("three boundary ids", areas.size() == 3);
+        ifem_tests::check("positive cells", min_measure > 0);
+      }
+    std::cout << "capillary observed orders: volume " << std::setprecision(4)
+              << order_of(volume_errors) << ", inlet area "
+              << order_of(inlet_errors) << std::endl;
+    ifem_tests::check_close("capillary order of the volume",
+                            order_of(volume_errors),
+                            2.,
+                            0.15);
+    ifem_tests::check_close("capillary order of the inlet area",
+                            order_of(inlet_errors),
+                            2.,
+                            0.15);
+  }
+
   template <int dim>
   void
   check_refused(const std::string &generator,
@@ -219,5 +317,11 @@ main()
   check_refused<2>("crescent", "0, 0 : 4, 1 : 3.2", "crescent needs");
   check_refused<2>("crescent", "0 : 4, 1", "crescent takes");
   check_refused<3>("crescent", "", "is a 2d mesh");
+  check_capillary();
+  check_refused<3>("capillary", "40, 8 : 9 : 16, 26, 3", "capillary needs");
+  check_refused<3>("capillary",
+                   "40, 8 : 4 : 16, 26, 3 : 10, 2",
+                   "capillary takes");
+  check_refused<2>("capillary", "", "is a 3d mesh");
   return ifem_tests::exit_code();
 }

@@ -23,7 +23,8 @@ namespace ifem
    * - `Grid generator`: `dfg_3d_channel` (3d only, dfg_3d_channel()),
    *   `turek_hron_channel` (2d only, turek_hron_channel()), `evans_fung`
    *   (evans_fung()), `contraction` and `crescent` (2d only, contraction()
-   *   and crescent() of ifem/base/vessel.h), `electrode_box` (a box with
+   *   and crescent() of ifem/base/vessel.h), `capillary` (3d only,
+   *   capillary() there), `electrode_box` (a box with
    *   electrode patches on its boundary, source/base/electrode_box.h), or
    *   a GridGenerator function name (as
    *   GridGenerator::generate_from_name_and_arguments() knows them, e.g.

@@ -1,9 +1,9 @@
 /**
  * @file
- * The meshes of the vessel scenes (2d): a channel with a smooth
- * contraction (`Grid generator = contraction`) and a crescent, the
- * cross-section of a sickle cell (`Grid generator = crescent`). See
- * doc/blood.md.
+ * The meshes of the vessel scenes: a channel with a smooth contraction
+ * (2d, `Grid generator = contraction`), a round capillary with a throat
+ * (3d, `Grid generator = capillary`) and a crescent, the cross-section of
+ * a sickle cell (2d, `Grid generator = crescent`). See doc/blood.md.
  */
 #ifndef ifem_base_vessel_h
 #define ifem_base_vessel_h
@@ -87,6 +87,29 @@ namespace ifem
   void
   crescent(Triangulation<2> &tria, const CrescentShape &shape);
 
+  /**
+   * The 3d capillary of @p shape: a round tube along x, x in [0, L], whose
+   * diameter is width_at(x) (W outside the narrowing, w in the throat).
+   * deal.II's subdivided_cylinder (a five-cell disc extruded in @p nx
+   * cells) moved to x in [0, L] and mapped by (x, y, z) -> (x, (y, z)
+   * width_at(x) / W). Manifold 0, on the wall faces and edges, is the
+   * chart (x, r, theta) -> (x, r width_at(x) / W cos theta, r width_at(x)
+   * / W sin theta), so refinement keeps the wall on the tube; the cells
+   * are a TransfiniteInterpolationManifold (1). Boundary ids: 0 the inlet
+   * x = 0, 1 the outlet x = L, 2 the wall. `Grid generator = capillary`,
+   * `Grid arguments = L, W : w : throat start, throat end, taper : nx`
+   * (W, w: diameters).
+   */
+  void
+  capillary(Triangulation<3>       &tria,
+            const ContractionShape &shape,
+            const unsigned int      nx);
+  /** capillary() with the `Grid arguments` text @p arguments; an
+      InputError naming `Mesh/Grid arguments` if it cannot be read or
+      describes no capillary. */
+  void
+  capillary_from_arguments(Triangulation<3>  &tria,
+                           const std::string &arguments);
   /**
    * contraction() or crescent() (@p name) with the `Grid arguments` text
    * @p arguments; an InputError naming `Mesh/Grid arguments` if it cannot

@@ -129,8 +129,8 @@ namespace ifem
        * once.
        */
       virtual void
-      blocks(const TrilinosWrappers::MPI::Vector       &u,
-             const bool                                 jacobian,
+      blocks(const TrilinosWrappers::MPI::Vector        &u,
+             const bool                                  jacobian,
              const std::function<void(CouplingBlock &)> &add)
         = 0;
     };

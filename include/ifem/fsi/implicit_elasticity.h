@@ -89,8 +89,8 @@ namespace ifem
       coupling_groups() const override;
 
       void
-      blocks(const TrilinosWrappers::MPI::Vector              &u,
-             const bool                                        jacobian,
+      blocks(const TrilinosWrappers::MPI::Vector               &u,
+             const bool                                         jacobian,
              const std::function<void(fluid::CouplingBlock &)> &add) override;
 
       /**

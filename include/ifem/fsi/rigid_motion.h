@@ -164,8 +164,8 @@ namespace ifem
           on all its DoFs and (@p jacobian) the low-rank part, then one per
           node and component with the sparse part. */
       void
-      blocks(const TrilinosWrappers::MPI::Vector              &u,
-             const bool                                        jacobian,
+      blocks(const TrilinosWrappers::MPI::Vector               &u,
+             const bool                                         jacobian,
              const std::function<void(fluid::CouplingBlock &)> &add) override;
 
     private:
