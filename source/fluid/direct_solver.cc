@@ -43,8 +43,9 @@ namespace ifem
           AssertThrow(solver, ExcMessage("Amesos cannot create " + type));
           // MUMPS' automatic choice of ordering is PORD in Debian's build
           // (no METIS); on a 3d implicit FSI Jacobian, whose coupling
-          // blocks make it locally dense, PORD's analysis took 4 times
-          // as long as the factorization with AMD (doc/benchmarks.md).
+          // blocks make it locally dense, PORD's analysis took two thirds
+          // of the step, and the step is 3 times faster with AMD
+          // (doc/benchmarks.md).
           if (auto *mumps = dynamic_cast<Amesos_Mumps *>(solver.get()))
             mumps->SetICNTL(7, 0); // ICNTL(7) = 0: AMD
           const int ierr = solver->SymbolicFactorization();
