@@ -132,6 +132,9 @@ namespace ifem
       interaction_terms
         = interaction_params.create_terms<dim>(prm, solid_names);
       interaction_energies.assign(interaction_terms.size(), 0.);
+      if (params.scheme == CouplingScheme::implicit)
+        for (auto &term : interaction_terms)
+          term->set_volume_force_implicit(true);
       parse_electric_field_parameters();
       ns = std::make_unique<fluid::NavierStokes<dim>>(comm, fluid_params);
     }

@@ -28,7 +28,8 @@ namespace ifem
       const coupling::Transfer<dim>            &nodes,
       const std::vector<std::array<bool, dim>> &fixed,
       const Vector<double>                     &base,
-      const double                              c)
+      const double                              c,
+      const double                              volume_stiffness)
     {
       SolidEntry e;
       e.solid   = &solid;
@@ -85,7 +86,54 @@ namespace ifem
                 }
             e.cells.push_back(std::move(cd));
           }
+      if (volume_stiffness > 0)
+        setup_volume(e, volume_stiffness);
       solids.push_back(std::move(e));
+    }
+
+    template <int dim>
+    void
+    ImplicitElasticity<dim>::setup_volume(SolidEntry &e, const double k) const
+    {
+      const solid::Solid<dim> &solid = *e.solid;
+      if (Utilities::MPI::this_mpi_process(
+            solid.get_dof_handler().get_triangulation().get_communicator())
+          != 0)
+        return;
+      auto v = std::make_unique<VolumeData>();
+      v->k   = k;
+      v->V0  = solid.enclosed_volume(false);
+      // the cavity's nodes: those the volume depends on
+      const auto g0
+        = solid.enclosed_volume_gradient(Vector<double>(e.base.size()));
+      std::map<types::global_dof_index, unsigned int> column;
+      for (unsigned int n = 0; n < g0.size(); ++n)
+        if (g0[n].norm() > 0)
+          for (unsigned int d = 0; d < dim; ++d)
+            if (!e.fixed[n][d])
+              for (const auto &w : e.weights[n])
+                column.emplace(w.first[d], 0);
+      unsigned int i = 0;
+      for (auto &p : column)
+        {
+          p.second = i++;
+          v->fluid_dofs.push_back(p.first);
+        }
+      const unsigned int invalid = numbers::invalid_unsigned_int;
+      for (unsigned int n = 0; n < g0.size(); ++n)
+        if (g0[n].norm() > 0)
+          {
+            std::vector<std::pair<std::array<unsigned int, dim>, double>> ws;
+            for (const auto &w : e.weights[n])
+              {
+                std::array<unsigned int, dim> cols;
+                for (unsigned int d = 0; d < dim; ++d)
+                  cols[d] = e.fixed[n][d] ? invalid : column[w.first[d]];
+                ws.emplace_back(cols, w.second);
+              }
+            v->nodes.emplace_back(n, std::move(ws));
+          }
+      e.volume = std::move(v);
     }
 
     template <int dim>
@@ -94,9 +142,24 @@ namespace ifem
     {
       std::vector<std::vector<types::global_dof_index>> groups;
       for (const auto &s : solids)
-        for (const auto &c : s.cells)
-          if (!c.fluid_dofs.empty())
-            groups.push_back(c.fluid_dofs);
+        {
+          for (const auto &c : s.cells)
+            if (!c.fluid_dofs.empty())
+              groups.push_back(c.fluid_dofs);
+          // the volume block is read and added on the first rank: its
+          // DoFs must be ghosts there (per node: no dense pattern)
+          if (s.volume)
+            for (const auto &[n, ws] : s.volume->nodes)
+              {
+                std::vector<types::global_dof_index> g;
+                for (const auto &[cols, w] : ws)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    if (cols[d] != numbers::invalid_unsigned_int)
+                      g.push_back(s.volume->fluid_dofs[cols[d]]);
+                if (!g.empty())
+                  groups.push_back(g);
+              }
+        }
       return groups;
     }
 
@@ -154,7 +217,66 @@ namespace ifem
                 }
               add(b);
             }
+          if (s.volume)
+            volume_block(s, u, jacobian, add);
         }
+    }
+
+    template <int dim>
+    void
+    ImplicitElasticity<dim>::volume_block(
+      const SolidEntry                                  &s,
+      const TrilinosWrappers::MPI::Vector               &u,
+      const bool                                         jacobian,
+      const std::function<void(fluid::CouplingBlock &)> &add)
+    {
+      const VolumeData  &v         = *s.volume;
+      const unsigned int n         = v.fluid_dofs.size();
+      const unsigned int invalid   = numbers::invalid_unsigned_int;
+      const auto        &node_dofs = s.solid->node_dof_indices();
+      Vector<double>     u_e(n);
+      for (unsigned int k = 0; k < n; ++k)
+        u_e(k) = u(v.fluid_dofs[k]);
+      // d(u) on the cavity's nodes (the volume depends on no others)
+      Vector<double> d = s.base;
+      for (const auto &[a, ws] : v.nodes)
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            double ia   = 0;
+            bool   free = false;
+            for (const auto &[cols, w] : ws)
+              if (cols[c] != invalid)
+                {
+                  ia += w * u_e(cols[c]);
+                  free = true;
+                }
+            if (free)
+              d(node_dofs[a][c]) += s.c * ia;
+          }
+      const double   V = s.solid->enclosed_volume(d);
+      const auto     g = s.solid->enclosed_volume_gradient(d);
+      Vector<double> Wg(n);
+      for (const auto &[a, ws] : v.nodes)
+        for (const auto &[cols, w] : ws)
+          for (unsigned int c = 0; c < dim; ++c)
+            if (cols[c] != invalid)
+              Wg(cols[c]) += w * g[a][c];
+
+      fluid::CouplingBlock b;
+      b.dofs = v.fluid_dofs;
+      b.force.reinit(n);
+      b.force.add(-v.k * (V - v.V0) / v.V0, Wg);
+      if (jacobian)
+        {
+          b.low_rank_u.reinit(n, 1);
+          b.low_rank_v.reinit(n, 1);
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              b.low_rank_u(k, 0) = -s.c * v.k / v.V0 * Wg(k);
+              b.low_rank_v(k, 0) = Wg(k);
+            }
+        }
+      add(b);
     }
 
     template <int dim>

@@ -77,6 +77,16 @@ namespace ifem
     }
 
     template <int dim>
+    double
+    FSIProblem<dim>::volume_stiffness(const unsigned int i) const
+    {
+      double k = 0;
+      for (const auto &term : interaction_terms)
+        k += term->enclosed_volume_stiffness(i);
+      return k;
+    }
+
+    template <int dim>
     typename FSIProblem<dim>::StepResult
     FSIProblem<dim>::implicit_step()
     {
@@ -105,8 +115,9 @@ namespace ifem
         if (!elastic_term)
           elastic_term = std::make_shared<ImplicitElasticity<dim>>();
         elastic_term->clear();
-        for (auto &s : solids)
+        for (unsigned int i = 0; i < solids.size(); ++i)
           {
+            const auto           &s    = solids[i];
             const Vector<double> &d_n  = s->solid->displacement();
             Vector<double>        base = d_n;
             for (unsigned int n = 0; n < s->node_dofs().size(); ++n)
@@ -120,7 +131,8 @@ namespace ifem
                                     *s->nodes,
                                     s->fixed(),
                                     base,
-                                    dt / a[0]);
+                                    dt / a[0],
+                                    volume_stiffness(i));
           }
         ns->set_coupling_term(elastic_term);
       }
@@ -151,6 +163,19 @@ namespace ifem
                 s.support_force[d] += s.elastic_force_n[n][d] - f[n][d];
               else
                 s.force[n][d] -= f[n][d];
+          if (const double k = volume_stiffness(i); k > 0)
+            {
+              // the volume penalty's force at d^{n+1}, as the solve took it
+              const auto d1
+                = elastic_term->displacement(i, result.velocities[i]);
+              const double V0 = s.solid->enclosed_volume(false);
+              const double p  = -k * (s.solid->enclosed_volume(d1) - V0) / V0;
+              const auto   g  = s.solid->enclosed_volume_gradient(d1);
+              for (unsigned int n = 0; n < g.size(); ++n)
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (!s.fixed()[n][d])
+                    s.force[n][d] += p * g[n][d];
+            }
         }
       ns->set_coupling_term(nullptr);
       spread_forces(); // at x^n: what the fluid saw

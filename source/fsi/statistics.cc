@@ -120,6 +120,13 @@ namespace ifem
         st.add_value(N + "_v" + xyz[d], mean_v[d]);
       st.add_value(N + "_volume", V);
       st.add_value(N + "_volume_change", (V - s.volume_0) / s.volume_0);
+      if (!s.solid->get_parameters().enclosed_volume_boundaries.empty())
+        {
+          const double Vc  = s.solid->enclosed_volume();
+          const double Vc0 = s.solid->enclosed_volume(false);
+          st.add_value(N + "_enclosed_volume", Vc);
+          st.add_value(N + "_enclosed_volume_change", (Vc - Vc0) / Vc0);
+        }
       // the mass moment (reference measure), as the centroid's
       const auto [D, angle]
         = taylor_deformation(s.solid->quadrature_positions(),

@@ -128,6 +128,7 @@ namespace ifem
       setup_system();
       find_clamped_components();
       check_monitor_points();
+      check_enclosed_volume_boundaries();
     }
 
     template <int dim>
@@ -493,6 +494,12 @@ namespace ifem
           const Tensor<1, dim> d = point_displacement(m.point);
           for (unsigned int c = 0; c < dim; ++c)
             statistics->add_value(m.name + names[c], d[c]);
+        }
+      if (!parameters.enclosed_volume_boundaries.empty())
+        {
+          const double V = enclosed_volume(), V0 = enclosed_volume(false);
+          statistics->add_value("enclosed_volume", V);
+          statistics->add_value("enclosed_volume_change", (V - V0) / V0);
         }
       if (parameters.scheme != "static")
         {

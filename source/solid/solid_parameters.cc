@@ -337,6 +337,15 @@ namespace ifem
                         "';'-separated 'name : x, y[, z]' reference points; "
                         "each gives statistics.csv columns name_ux, name_uy "
                         "(, name_uz).");
+      prm.declare_entry("Enclosed volume boundaries",
+                        "",
+                        Patterns::List(Patterns::Integer(0, 255)),
+                        "Boundary ids of the faces that close a cavity of "
+                        "the solid (the inner surface of a hollow cell); "
+                        "gives statistics.csv columns NAME_enclosed_volume "
+                        "(the cavity's current volume, area in 2d) and "
+                        "NAME_enclosed_volume_change (relative to the "
+                        "reference configuration).");
       declare_time_integration(prm);
       declare_solver(prm);
       prm.leave_subsection();
@@ -395,6 +404,10 @@ namespace ifem
                                           "Solid/Pressure boundaries",
                                           1);
       monitor_points = parse_monitor_points<dim>(prm.get("Monitor points"));
+      enclosed_volume_boundaries.clear();
+      for (const auto &id :
+           Utilities::split_string_list(prm.get("Enclosed volume boundaries")))
+        enclosed_volume_boundaries.push_back(Utilities::string_to_int(id));
 
       prm.enter_subsection("Time integration");
       scheme            = prm.get("Scheme");

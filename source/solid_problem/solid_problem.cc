@@ -412,6 +412,13 @@ namespace ifem
             st.add_value(N + "_v" + xyz[d], integrals.mean_velocity[d]);
           st.add_value(N + "_kinetic_energy", integrals.kinetic_energy);
           st.add_value(N + "_strain_energy", w);
+          if (!solid.get_parameters().enclosed_volume_boundaries.empty())
+            {
+              const double Vc  = solid.enclosed_volume();
+              const double Vc0 = solid.enclosed_volume(false);
+              st.add_value(N + "_enclosed_volume", Vc);
+              st.add_value(N + "_enclosed_volume_change", (Vc - Vc0) / Vc0);
+            }
           for (const auto &m : solid.monitor_points())
             {
               const Tensor<1, dim> u = solid.point_displacement(m.point);

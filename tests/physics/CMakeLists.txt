@@ -24,6 +24,9 @@ ifem_add_test(NAME physics_electro_osmotic_slip SOURCE electro_osmotic_slip.cc C
 # from a circle's polygon against closed forms, bad input (doc/physics.md).
 ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics)
 ifem_add_test(NAME physics_wall_potential SOURCE wall_potential.cc COMPONENTS base solid physics MPI 2)
+# The volume penalty on hollow cells: -dPhi/dx by differences, a stretch's
+# closed forms, refusals.
+ifem_add_test(NAME physics_volume_constraint SOURCE volume_constraint.cc COMPONENTS base solid physics)
 # The pair potentials through periodic boundaries: the same as inside the
 # box at the same separation; a disc and its own images.
 ifem_add_test(NAME physics_periodic_potentials SOURCE periodic_potentials.cc COMPONENTS base solid physics)

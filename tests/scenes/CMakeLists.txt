@@ -297,6 +297,29 @@ ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
     --sickle ${CMAKE_SOURCE_DIR}/prm/rbc_contraction_sickle.prm
     --set "Output/Write fields=false")
 
+# A cell squeezing through a capillary (prm/rbc_capillary_3d.prm;
+# doc/blood_scenes.md, section 5), coarse: the fluid one level coarser
+# outside the throat (17820 DoFs), the shell's 96 cells, dt = 8e-4, to
+# t = 0.066 (~6 min): the cell enters the throat, the driving pressure
+# there rises to at least 1.3 times its value with the cell in the wide
+# tube, and the cell's volume (cavity and membrane) and the cavity's stay
+# within 1 %. The scene's own mesh, through the whole throat, is the
+# benchmark scenes_rbc_capillary_3d.
+ifem_add_test(NAME scenes_rbc_capillary SOURCE rbc_capillary.cc
+  COMPONENTS fsi TIMEOUT 1800
+  ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_capillary_3d.prm
+    --set "Mesh/Global refinements=1"
+    --set "Mesh/Local refinement boxes=10, -4, -4 : 32, 4, 4 : 1"
+    --set "cell/Mesh/Global refinements=0"
+    --set "Time stepping/Time step=8e-4"
+    --set "Time stepping/End time=0.066"
+    --set "Output/Write fields=false"
+    --set "Output/Output directory=output-rbc-capillary-coarse")
+ifem_add_test(NAME scenes_rbc_capillary_3d SOURCE rbc_capillary.cc
+  COMPONENTS fsi PROGRAM scenes_rbc_capillary LABELS benchmark TIMEOUT 7200
+  ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_capillary_3d.prm --pass 1
+    --set "Output/Write fields=false")
+
 # The nanotube assembly (prm/cnt_assembly_rectangular*.prm, the paper's
 # Fig. 26; doc/electrokinetics.md, "The nanotube assembly"): four rigid
 # rods between rectangular pads, AC and then DC, to t = 10 ms: the rods'

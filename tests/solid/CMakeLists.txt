@@ -39,6 +39,9 @@ ifem_add_test(NAME solid_surface_loads SOURCE surface_loads.cc COMPONENTS solid)
 ifem_add_test(NAME solid_surface_loads MPI 2 SOURCE surface_loads.cc COMPONENTS solid)
 # SolidParameters, and the geometry and kinematics the FSI driver uses.
 ifem_add_test(NAME solid_fsi_geometry SOURCE fsi_geometry.cc COMPONENTS solid)
+# The volume of a cavity (a hollow cell's): exact polygon volumes, det(A)
+# under an affine motion, refusals.
+ifem_add_test(NAME solid_enclosed_volume SOURCE enclosed_volume.cc COMPONENTS solid)
 # Newmark (average acceleration), 10 periods of a released cantilever: the
 # energy within 1e-3 and the period within 1 % of Euler-Bernoulli's
 # T1 = 3.2757 s (Newmark's period error at T/40 is about 0.2 %).

@@ -102,7 +102,9 @@ namespace ifem
      * coupling_iterations, wall_time, the fluid monitors, momentum_x/y(/z)
      * (fluid momentum plus the solids' excess momentum), and per solid NAME:
      * NAME_x, NAME_y, (NAME_z) (centre of mass), NAME_vx, ... (mean
-     * velocity), NAME_volume, NAME_volume_change ((V - V0) / V0),
+     * velocity), NAME_volume, NAME_volume_change ((V - V0) / V0), with
+     * `Solid/Enclosed volume boundaries` NAME_enclosed_volume and
+     * NAME_enclosed_volume_change (the cavity's),
      * NAME_force_x, ... (the force the solid exerts on the fluid, summed over
      * the fluid DoFs after spreading), NAME_force_balance (|sum_J F_J -
      * sum_I f_I|: nonzero only where force lands on Dirichlet DoFs),
@@ -283,6 +285,14 @@ namespace ifem
       StepResult
       subiterated_step();
       /** @} */
+
+      /**
+       * The sum of the interaction terms' volume stiffnesses of solid @p i
+       * (physics::InteractionTerm::enclosed_volume_stiffness()), which the
+       * implicit scheme takes inside the fluid's solve.
+       */
+      double
+      volume_stiffness(const unsigned int i) const;
 
       /**
        * @name The parts of a step (Section 2.2 of the paper)

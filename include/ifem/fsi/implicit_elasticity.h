@@ -19,6 +19,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,17 @@ namespace ifem
      * An element inverted at the iterate (J <= 0 at a quadrature point)
      * leaves that point out; inverted() reports it (the driver's check of
      * the accepted positions stops the run).
+     *
+     * A solid added with a volume stiffness k > 0 (a penalty
+     * k (V - V_0)^2 / (2 V_0) on the volume its `Solid/Enclosed volume
+     * boundaries` enclose, physics::VolumeConstraint) gets one more block
+     * on the first rank, over the fluid DoFs of the cavity's nodes N:
+     *   force    = -k (V(d(u)) - V_0) / V_0 W_N^T g(d(u)),
+     *   jacobian = U V^T, U = -c k / V_0 W_N^T g, V = W_N^T g
+     * with g = dV/dx at the iterate (solid::Solid::enclosed_volume_
+     * gradient()); the rank-one part is low-rank (no pattern entries), and
+     * the Jacobian leaves out the term in (V - V_0) d^2V/dx^2, small while
+     * the constraint holds.
      */
     template <int dim>
     class ImplicitElasticity : public fluid::CouplingTerm<dim>
@@ -75,14 +87,16 @@ namespace ifem
        * Adds @p solid with its transfer @p nodes at the positions x^n (its
        * weights are gathered from all ranks: collective), the held
        * components @p fixed (per node), the base displacement @p base (a
-       * complete DoF vector of the solid) and the factor @p c.
+       * complete DoF vector of the solid), the factor @p c and the
+       * stiffness k of a volume penalty (0: none).
        */
       void
       add_solid(const solid::Solid<dim>                  &solid,
                 const coupling::Transfer<dim>            &nodes,
                 const std::vector<std::array<bool, dim>> &fixed,
                 const Vector<double>                     &base,
-                const double                              c);
+                const double                              c,
+                const double volume_stiffness = 0.);
 
       /** One group per locally owned solid element: its fluid DoFs. */
       std::vector<std::vector<types::global_dof_index>>
@@ -121,6 +135,19 @@ namespace ifem
         /** Whether each cell DoF is free. */
         std::vector<bool> free;
       };
+      /** The volume penalty's data of one solid (on the first rank). */
+      struct VolumeData
+      {
+        double k = 0, V0 = 0;
+        /** The fluid DoFs of the cavity's nodes (free components). */
+        std::vector<types::global_dof_index> fluid_dofs;
+        /** Per cavity node: node index, and (column per component,
+            weight) of its free components (column invalid if held). */
+        std::vector<std::pair<
+          unsigned int,
+          std::vector<std::pair<std::array<unsigned int, dim>, double>>>>
+          nodes;
+      };
       struct SolidEntry
       {
         const solid::Solid<dim> *solid = nullptr;
@@ -134,7 +161,20 @@ namespace ifem
         std::vector<CellData>              cells;
         /** Scratch: the displacement at the iterate. */
         Vector<double> d;
+        /** Present if the solid has a volume stiffness. */
+        std::unique_ptr<VolumeData> volume;
       };
+
+      /** Sets up the volume block's data of @p e. */
+      void
+      setup_volume(SolidEntry &e, const double k) const;
+
+      /** The volume block of @p s at the iterate @p u. */
+      void
+                              volume_block(const SolidEntry                                  &s,
+                                           const TrilinosWrappers::MPI::Vector               &u,
+                                           const bool                                         jacobian,
+                                           const std::function<void(fluid::CouplingBlock &)> &add);
       std::vector<SolidEntry> solids;
       std::string             inverted_message;
     };

@@ -120,6 +120,29 @@ namespace ifem
         return false;
       }
 
+      /**
+       * The k of a penalty k (V - V_0)^2 / (2 V_0) on the volume that
+       * solid @p s encloses (solid::Solid::enclosed_volume()), if this
+       * term's force on it is that penalty's; 0 otherwise. With `FSI/
+       * Coupling scheme = implicit` the driver takes that force at the
+       * end of the step, inside the fluid's Newton solve
+       * (fsi::ImplicitElasticity), and sets set_volume_force_implicit():
+       * add_nodal_forces() then returns the energy and adds no force.
+       */
+      virtual double
+      enclosed_volume_stiffness(const unsigned int s) const
+      {
+        (void)s;
+        return 0.;
+      }
+
+      /** See enclosed_volume_stiffness(). */
+      void
+      set_volume_force_implicit(const bool implicit)
+      {
+        volume_force_implicit = implicit;
+      }
+
       /** Whether add_nodal_forces() returns an energy. */
       virtual bool
       has_energy() const
@@ -190,6 +213,8 @@ namespace ifem
 
     protected:
       PeriodicBox<dim> periodic_box;
+      /** Set by set_volume_force_implicit(). */
+      bool volume_force_implicit = false;
     };
 
     /**

@@ -476,6 +476,38 @@ namespace ifem
       double
       reference_volume() const;
 
+      /**
+       * The volume (area in 2d) of the cavity that the faces of `Solid/
+       * Enclosed volume boundaries` close, at the current displacement
+       * (@p current true) or in the reference configuration: by the
+       * divergence theorem, -1/dim sum_faces int x . n da with the solid's
+       * outward normal n (which points into the cavity). The surface is
+       * the FE interpolation of the nodes, so a rigid motion leaves the
+       * value unchanged and a uniform stretch by s scales it by s^dim to
+       * round-off. Zero without such boundaries.
+       */
+      double
+      enclosed_volume(const bool current = true) const;
+
+      /** enclosed_volume() at the displacement @p d (a complete DoF
+          vector). */
+      double
+      enclosed_volume(const Vector<double> &d) const;
+
+      /**
+       * dV/dx_a of enclosed_volume() at the current displacement, per node
+       * (node order of reference_positions()): -int N_a n da over the
+       * cavity's faces, exactly (the first variation of the volume of the
+       * interpolated surface). Zero without `Solid/Enclosed volume
+       * boundaries`.
+       */
+      std::vector<Tensor<1, dim>>
+      enclosed_volume_gradient() const;
+
+      /** enclosed_volume_gradient() at the displacement @p d. */
+      std::vector<Tensor<1, dim>>
+      enclosed_volume_gradient(const Vector<double> &d) const;
+
       /** L2 and H1-seminorm errors of u against @p exact (dim components). */
       std::pair<double, double>
       displacement_errors(const Function<dim> &exact) const;
@@ -553,6 +585,13 @@ namespace ifem
       /** InputError if a monitor point is outside the mesh. */
       void
       check_monitor_points() const;
+
+      /**
+       * Refuses `Solid/Enclosed volume boundaries` whose faces are absent
+       * or do not close a cavity (int n da != 0, or a volume <= 0).
+       */
+      void
+      check_enclosed_volume_boundaries() const;
 
       /**
        * F = I + Grad d and J = det F at the quadrature points of the cell

@@ -122,6 +122,11 @@ namespace ifem
       std::vector<BoundaryItem> pressure;
       /** `Solid/Monitor points`, in the order given. */
       std::vector<MonitorPoint> monitor_points;
+      /**
+       * `Solid/Enclosed volume boundaries`: the boundary ids of the faces
+       * that bound a cavity of the solid (the inner surface of a shell).
+       */
+      std::vector<types::boundary_id> enclosed_volume_boundaries;
 
       /** `Solid/Time integration`: static | newmark | generalized-alpha. */
       std::string  scheme            = "static";
