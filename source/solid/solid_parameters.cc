@@ -340,10 +340,11 @@ namespace ifem
       prm.declare_entry("Enclosed volume boundaries",
                         "",
                         Patterns::List(Patterns::Integer(0, 255)),
-                        "Boundary ids of the faces that close a cavity of "
-                        "the solid (the inner surface of a hollow cell); "
-                        "gives statistics.csv columns NAME_enclosed_volume "
-                        "(the cavity's current volume, area in 2d) and "
+                        "Boundary ids of faces that close a volume: the "
+                        "inner surface of a hollow cell (its cavity) or an "
+                        "outer surface (the volume inside it); gives "
+                        "statistics.csv columns NAME_enclosed_volume (the "
+                        "current volume, area in 2d) and "
                         "NAME_enclosed_volume_change (relative to the "
                         "reference configuration).");
       declare_time_integration(prm);

@@ -1,6 +1,6 @@
 // Solid::surface_quadrature(): the boundary's Gauss points at the current
 // configuration, for the surface force terms; Solid::enclosed_volume(): the
-// volume of a cavity the boundary closes.
+// volume a closed part of the boundary encloses.
 
 #include <ifem/base/exceptions.h>
 #include <ifem/solid/solid.h>
@@ -10,6 +10,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace ifem
@@ -174,7 +175,9 @@ namespace ifem
                                                  ids,
                                                  true,
                                                  area);
-      return -integrals.first / dim;
+      // the solid's normal points into a cavity and out of its outer
+      // surface: the sign tells which the faces are
+      return std::abs(integrals.first) / dim;
     }
 
     template <int dim>
@@ -198,9 +201,9 @@ namespace ifem
         node_of_dof[node_dofs[n][0]] = n;
       std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
       double                               area = 0;
-      // dV = -int dx . n da over the faces (the cavity's normal is -n), and
-      // dx = sum_a N_a dx_a on the surface
-      enclosing_integrals<dim>(
+      // dV = -+int dx . n da over the faces (a cavity's normal is -n, an
+      // outer surface's +n), and dx = sum_a N_a dx_a on the surface
+      const auto integrals = enclosing_integrals<dim>(
         dof_handler,
         face_quadrature_formula,
         d,
@@ -220,6 +223,9 @@ namespace ifem
                   gradient[node_of_dof[cell_dofs[i]]] -= N * n_da;
               }
         });
+      if (integrals.first > 0)
+        for (auto &g : gradient)
+          g = -g;
       return gradient;
     }
 
@@ -246,14 +252,12 @@ namespace ifem
       // FE's straight or bilinear patches)
       if (integrals.second.norm() > 1e-10 * area)
         throw InputError(entry
-                         + ": the faces do not close a cavity "
+                         + ": the faces do not close a volume "
                            "(int n da = "
                          + std::to_string(integrals.second.norm())
                          + " over an area " + std::to_string(area) + ")");
-      if (!(-integrals.first / dim > 0))
-        throw InputError(entry
-                         + ": the faces enclose the solid, not a "
-                           "cavity in it (name the inner surface)");
+      if (integrals.first == 0)
+        throw InputError(entry + ": the faces enclose no volume");
     }
 
     template double

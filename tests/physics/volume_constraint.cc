@@ -3,7 +3,8 @@
 // (a) the nodal forces equal -dPhi_h/dx_a by central differences of the
 //     energy over every displacement DoF (h = 1e-6), to 1e-6 relative to
 //     max |f_a|, on a randomly displaced hollow disc (Q2) and hollow sphere
-//     (Q1), and they sum to zero force and torque;
+//     (Q1), for the cavity (id 0) and the outer surface (id 1), and they
+//     sum to zero force and torque;
 // (b) after a uniform stretch x = s X, Phi_h = k V0 (s^dim - 1)^2 / 2 and
 //     the force on each surface node of the cavity is the pressure
 //     k (1 - s^dim) on it: sum_a f_a . x_a = dim k (1 - s^dim) s^dim V0;
@@ -83,11 +84,11 @@ namespace
 
   template <int dim>
   void
-  test_derivative(const unsigned int degree)
+  test_derivative(const unsigned int degree, const std::string &id)
   {
     const std::string what
-      = std::to_string(dim) + "d Q" + std::to_string(degree);
-    auto         solid = make_shell<dim>(degree);
+      = std::to_string(dim) + "d Q" + std::to_string(degree) + ", id " + id;
+    auto         solid = make_shell<dim>(degree, id);
     const auto   term  = make_term<dim>("set Stiffness = 250");
     std::mt19937 random(3);
     std::uniform_real_distribution<double> r(-0.05, 0.05);
@@ -216,8 +217,11 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  test_derivative<2>(2);
-  test_derivative<3>(1);
+  for (const std::string id : {"0", "1"})
+    {
+      test_derivative<2>(2, id);
+      test_derivative<3>(1, id);
+    }
   test_stretch<2>();
   test_stretch<3>();
   test_refusals();

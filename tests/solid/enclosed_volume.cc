@@ -3,12 +3,13 @@
 // 1. the inner surface of a hollow disc (hyper_shell, 8 cells refined once)
 //    is the regular 16-gon inscribed in its inner circle, of area
 //    8 sin(pi / 8) r^2; that of a 6-cell hollow sphere is the cube
-//    inscribed in its inner sphere, of volume (2 r / sqrt 3)^3;
+//    inscribed in its inner sphere, of volume (2 r / sqrt 3)^3; the outer
+//    surfaces (id 1) give the same with the outer radius;
 // 2. after an affine motion x = A X + c of the nodes the value is det(A)
 //    times the reference value (the surface is the FE interpolation of the
 //    nodes), and enclosed_volume(false) keeps the reference value;
-// 3. refusals that name the entry: an id no face has, the outer surface
-//    (it encloses the solid, not a cavity), and faces that are not closed.
+// 3. refusals that name the entry: an id no face has, and faces that are
+//    not closed.
 #include <ifem/base/exceptions.h>
 
 #include <deal.II/base/mpi.h>
@@ -39,14 +40,14 @@ namespace
 
   template <int dim>
   void
-  test_volume()
+  test_volume(const std::string &id)
   {
-    const std::string tag   = std::to_string(dim) + "d: ";
-    const double      r     = 1.5;
+    const std::string tag   = std::to_string(dim) + "d, id " + id + ": ";
+    const double      r     = id == "0" ? 1.5 : 2.;
     const double      exact = dim == 2 ? 8 * std::sin(numbers::PI / 8) * r * r
                                        : std::pow(2 * r / std::sqrt(3.), 3);
     ParameterHandler  prm;
-    auto              solid = make_solid<dim>(prm, shell_text<dim>("0"));
+    auto              solid = make_solid<dim>(prm, shell_text<dim>(id));
     ifem_tests::check_close(tag + "the inscribed polygon's volume at rest",
                             solid->enclosed_volume(),
                             exact,
@@ -102,14 +103,13 @@ namespace
   {
     const std::string entry = "Solid/Enclosed volume boundaries: ";
     expect_refusal<dim>(shell_text<dim>("7"), entry + "the solid mesh has no");
-    expect_refusal<dim>(shell_text<dim>("1"), entry + "the faces enclose the");
     expect_refusal<dim>(
       std::string("subsection Mesh\n set Grid generator = "
                   "subdivided_hyper_rectangle\n set Grid arguments = ")
         + (dim == 2 ? "2, 2 : 0, 0 : 1, 1" : "2, 2, 2 : 0, 0, 0 : 1, 1, 1")
         + " : true\nend\nsubsection Solid\n"
           " set Enclosed volume boundaries = 0, 2\nend\n",
-      entry + "the faces do not close");
+      entry + "the faces do not close a volume");
   }
 } // namespace
 
@@ -117,8 +117,11 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  test_volume<2>();
-  test_volume<3>();
+  for (const std::string id : {"0", "1"})
+    {
+      test_volume<2>(id);
+      test_volume<3>(id);
+    }
   test_refusals<2>();
   test_refusals<3>();
   return ifem_tests::exit_code();

@@ -477,14 +477,16 @@ namespace ifem
       reference_volume() const;
 
       /**
-       * The volume (area in 2d) of the cavity that the faces of `Solid/
-       * Enclosed volume boundaries` close, at the current displacement
-       * (@p current true) or in the reference configuration: by the
-       * divergence theorem, -1/dim sum_faces int x . n da with the solid's
-       * outward normal n (which points into the cavity). The surface is
-       * the FE interpolation of the nodes, so a rigid motion leaves the
-       * value unchanged and a uniform stretch by s scales it by s^dim to
-       * round-off. Zero without such boundaries.
+       * The volume (area in 2d) that the faces of `Solid/Enclosed volume
+       * boundaries` close, at the current displacement (@p current true)
+       * or in the reference configuration: by the divergence theorem,
+       * |1/dim sum_faces int x . n da| with the solid's outward normal n,
+       * which points into a cavity (the inner surface of a hollow cell:
+       * the cavity's volume) and out of an outer surface (the volume
+       * inside it, the solid's and its cavities'). The surface is the FE
+       * interpolation of the nodes, so a rigid motion leaves the value
+       * unchanged and x = A X + c scales it by det A to round-off. Zero
+       * without such boundaries.
        */
       double
       enclosed_volume(const bool current = true) const;
@@ -496,10 +498,10 @@ namespace ifem
 
       /**
        * dV/dx_a of enclosed_volume() at the current displacement, per node
-       * (node order of reference_positions()): -int N_a n da over the
-       * cavity's faces, exactly (the first variation of the volume of the
-       * interpolated surface). Zero without `Solid/Enclosed volume
-       * boundaries`.
+       * (node order of reference_positions()): -+int N_a n da over the
+       * faces (- for a cavity, + for an outer surface), exactly (the first
+       * variation of the volume of the interpolated surface). Zero without
+       * `Solid/Enclosed volume boundaries`.
        */
       std::vector<Tensor<1, dim>>
       enclosed_volume_gradient() const;
@@ -588,7 +590,7 @@ namespace ifem
 
       /**
        * Refuses `Solid/Enclosed volume boundaries` whose faces are absent
-       * or do not close a cavity (int n da != 0, or a volume <= 0).
+       * or do not close a volume (int n da != 0, or no volume).
        */
       void
       check_enclosed_volume_boundaries() const;

@@ -123,8 +123,9 @@ namespace ifem
       /** `Solid/Monitor points`, in the order given. */
       std::vector<MonitorPoint> monitor_points;
       /**
-       * `Solid/Enclosed volume boundaries`: the boundary ids of the faces
-       * that bound a cavity of the solid (the inner surface of a shell).
+       * `Solid/Enclosed volume boundaries`: the boundary ids of faces
+       * that close a volume (a shell's inner surface: its cavity; an outer
+       * surface: the volume inside it).
        */
       std::vector<types::boundary_id> enclosed_volume_boundaries;
 
