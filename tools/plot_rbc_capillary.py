@@ -12,7 +12,7 @@ doc/figures/rbc_capillary.png.
 RUN_DIR is the run's `Output directory` (statistics.csv, solution-NNNN.pvtu
 and cell/solid-NNNN.vtu); --empty-dp draws the empty tube's dp at the same
 flow rate (the plug-flow level); --steps picks the four output steps
-(default: the cell's centre nearest x = 12, 19, 24 and 29 um).
+(default: the cell's centre nearest x = 12, 20, 26 and 31 um).
 """
 import argparse
 import csv
@@ -92,9 +92,9 @@ def main():
     else:
         xs = {s: col["cell_x"][s] for s in steps if s < len(stats)}
         chosen = [min(xs, key=lambda s: abs(xs[s] - x))
-                  for x in (12, 19, 24, 29)]
+                  for x in (12, 20, 26, 31)]
 
-    fig = plt.figure(figsize=(11, 7.4))
+    fig = plt.figure(figsize=(11, 7.8))
     ax_p = fig.add_subplot(3, 2, 1)
     ax_v = fig.add_subplot(3, 2, 2)
     ok = t > 0
@@ -108,6 +108,10 @@ def main():
     ax_p.set_ylabel("dp [Pa]")
     ax_p.legend(fontsize=8)
     ax_p.set_title("driving pressure at a prescribed flow rate")
+    Vc = np.array([float(r["cell_enclosed_volume"]) for r in stats])
+    Vm = np.array([float(r["cell_volume"]) for r in stats])
+    ax_v.plot(t, 100 * ((Vc + Vm) / (Vc[0] + Vm[0]) - 1), "k-",
+              label="cell (cavity + membrane)")
     ax_v.plot(t, 100 * col["cell_enclosed_volume_change"], label="cavity")
     ax_v.plot(t, 100 * col["cell_volume_change"], label="membrane")
     ax_v.set_xlabel("t [s]")
@@ -139,11 +143,14 @@ def main():
         if k >= 2:
             ax.set_xlabel("x [um]")
         ax.set_ylabel("y [um]")
-    fig.colorbar(tpc, ax=fig.axes[2:], label="|u| [um/s]", shrink=0.6,
-                 location="right")
-    fig.colorbar(pc, ax=fig.axes[2:6], label="membrane von Mises stress [Pa]",
-                 shrink=0.6, location="left")
-    fig.subplots_adjust(left=0.14, right=0.86, hspace=0.45, wspace=0.25)
+    fig.subplots_adjust(left=0.07, right=0.98, top=0.95, bottom=0.16,
+                        hspace=0.5, wspace=0.18)
+    cax_u = fig.add_axes([0.08, 0.075, 0.38, 0.02])
+    cax_s = fig.add_axes([0.57, 0.075, 0.38, 0.02])
+    fig.colorbar(tpc, cax=cax_u, orientation="horizontal",
+                 label="fluid |u| [um/s]")
+    fig.colorbar(pc, cax=cax_s, orientation="horizontal",
+                 label="membrane von Mises stress [Pa]")
     out = os.path.join(root, "doc", "figures", "rbc_capillary.png")
     fig.savefig(out, dpi=110)
     print(out)
