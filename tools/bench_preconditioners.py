@@ -4,7 +4,7 @@ preconditioners (doc/fluid.md, "Block preconditioner"), as markdown rows.
 
     tools/bench_preconditioners.py [--ifem build/ifem] [--ranks 1 2]
         [--preconditioners ilu amg block pcd simple] [--cases cavity dfg dt]
-        [--timeout 600]
+        [--timeout 600] [--set "Section/Entry=value" ...]
 
 Runs `build/ifem` (with `mpirun -np R` for R > 1) on:
 - cavity: prm/cavity_re100.prm (steady) at Global refinements 5, 6, 7;
@@ -17,6 +17,9 @@ Runs `build/ifem` (with `mpirun -np R` for R > 1) on:
   dt = 0.001, 5 steps, where the time term dominates convection;
 - dfg3d (not a default): prm/dfg_3d1z.prm (steady, Re 20) at Global
   refinements 0, 1, 2;
+- dfg3d_bdf2 (not a default): prm/dfg_3d1z.prm as BDF2 from its inflow
+  profile everywhere, dt = 0.05, 5 steps, `Jacobian reuse = 0.6`, at
+  Global refinements 1, 2;
 - dfg_fine (not a default): the dfg case at refinements 2, 3, 4 (ML
   solves a pressure block of fewer than 2000 DoFs on its coarse level
   directly, so only levels 3 and up show the AMG of the Schur part).
@@ -30,7 +33,8 @@ ranks, Newton iterations per step, GMRES iterations per Newton step
 steps), wall time per step (statistics.csv wall_time, the mean over the
 steps), and the growth of the iterations against the row one refinement
 (or one dt) before. A run that exceeds the timeout or fails is a row
-with its reason.
+with its reason. Each `--set` entry is added to every run (e.g. `Linear
+solver/Operator=matrix-free`, `Nonlinear solver/Residual=matrix-free`).
 """
 import argparse
 import csv
@@ -69,6 +73,18 @@ def cases(selected):
             runs.append(("DFG 3D-1Z, steady", str(level), "prm/dfg_3d1z.prm",
                          ["Mesh/Global refinements=%d" % level,
                           "Output/Output interval=0"]))
+    if "dfg3d_bdf2" in selected:
+        inflow3d = "16*0.45*y*z*(0.41-y)*(0.41-z)/0.41^4; 0; 0"
+        for level in (1, 2):
+            runs.append(("DFG 3D-1Z, BDF2, dt 0.05", str(level),
+                         "prm/dfg_3d1z.prm",
+                         ["Mesh/Global refinements=%d" % level,
+                          "Time stepping/Scheme=bdf2",
+                          "Time stepping/Time step=0.05",
+                          "Time stepping/End time=0.25",
+                          "Initial condition/Velocity=" + inflow3d,
+                          "Nonlinear solver/Jacobian reuse=0.6",
+                          "Output/Output interval=0"]))
     if "dfg_fine" in selected:
         dfg_levels("DFG 2D-2, dt 0.01 (fine)", (2, 3, 4), 0.01, 10)
     if "dfg_small_dt" in selected:
@@ -82,14 +98,14 @@ def cases(selected):
     return runs
 
 
-def run(ifem, prm, entries, preconditioner, ranks, timeout):
+def run(ifem, prm, entries, preconditioner, ranks, timeout, extra=()):
     out = tempfile.mkdtemp(prefix="bench_prec_")
     command = ([] if ranks == 1 else ["mpirun", "-np", str(ranks)])
     command += [ifem, prm]
     solver = (["Linear solver/Method=direct"] if preconditioner == "direct"
               else ["Linear solver/Method=gmres",
                     "Linear solver/Preconditioner=" + preconditioner])
-    for e in entries + solver + ["Output/Output directory=" + out]:
+    for e in entries + solver + list(extra) + ["Output/Output directory=" + out]:
         command += ["--set", e]
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
@@ -122,6 +138,8 @@ def main():
                         default=["ilu", "amg", "block", "pcd"])
     parser.add_argument("--cases", nargs="+", default=["cavity", "dfg", "dt"])
     parser.add_argument("--timeout", type=int, default=600)
+    parser.add_argument("--set", action="append", default=[], dest="extra",
+                        help="an entry added to every run")
     parser.add_argument("--commands", action="store_true",
                         help="print each run's command line")
     args = parser.parse_args()
@@ -135,7 +153,7 @@ def main():
             previous = {}
             for case, level, prm, entries in runs:
                 r, why, command = run(args.ifem, prm, entries, preconditioner,
-                                      ranks, args.timeout)
+                                      ranks, args.timeout, args.extra)
                 if args.commands:
                     print(" ".join("'%s'" % c if " " in c else c
                                    for c in command), file=sys.stderr)

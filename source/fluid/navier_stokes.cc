@@ -237,6 +237,7 @@ namespace ifem
       jacobian_valid     = false;
       resolvable         = false;
       lumped_mass.clear();
+      matrix_free_residual.reset();
       direct_solver.reset();
       preconditioner.reset();
       block_preconditioner.reset();

@@ -3,6 +3,9 @@
 #include <ifem/fluid/navier_stokes.h>
 #include <ifem/fluid/stabilization.h>
 
+#include "assembly_data.h"
+#include "matrix_free_residual.h"
+
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
 
@@ -19,36 +22,9 @@ namespace ifem
     {
       using TauDerivative = NavierStokesParameters::TauDerivative;
 
-      /** The constants of one assembly: material, BDF and stabilization
-          choices. */
-      struct Coefficients
-      {
-        double rho, mu, nu;
-        bool   transient;
-        /** The dt of tau's time term (0: none) and the BDF coefficients
-            over dt. */
-        double dt_tau, a0, a1, a2;
-        bool   supg, pspg, lsic;
-        double lsic_factor, tau_viscous_constant;
-        /** How d tau/du enters the Jacobian, and whether it does at all
-            (only when tau follows the evaluation point). */
-        TauDerivative tau_derivative;
-        bool          differentiate_tau;
-        /** The external nodal force's density enters r_M. */
-        bool force_density;
-      };
-
-      /** The fields an assembly evaluates on a cell (null: not needed). */
+      using Coefficients = AssemblyCoefficients;
       template <int dim>
-      struct Fields
-      {
-        const TrilinosWrappers::MPI::Vector *evaluation_point;
-        const TrilinosWrappers::MPI::Vector *stabilization_point;
-        const TrilinosWrappers::MPI::Vector *old_solution;
-        const TrilinosWrappers::MPI::Vector *older_solution;
-        const TrilinosWrappers::MPI::Vector *force_density;
-        const Function<dim>                 *body_force;
-      };
+      using Fields = AssemblyFields<dim>;
 
       /**
        * The cell-local scratch of the assembly: FEValues, the fields at
@@ -698,6 +674,50 @@ namespace ifem
 
       const bool brownian = params.brownian.active() && coef.transient;
 
+      if (params.matrix_free_residual && !assemble_matrix)
+        {
+          if (!matrix_free_residual
+              || !matrix_free_residual->fits(zero_constraints))
+            matrix_free_residual =
+              std::make_shared<MatrixFreeResidual<dim>>(mapping,
+                                                        dof_handler,
+                                                        zero_constraints);
+          matrix_free_residual->subtract_cell_terms(coef, fields, system_rhs);
+          assemble_boundary_residual();
+        }
+      else
+        assemble_cells(coef, fields, assemble_matrix, brownian);
+
+      if (has_extra_mass && coef.transient)
+        assemble_extra_mass(evaluation_point, assemble_matrix);
+
+      const double cells_time = assembly_timer.wall_time();
+      if (coupling_term)
+        assemble_coupling_term(evaluation_point, assemble_matrix);
+      else if (assemble_matrix)
+        {
+          low_rank_u.clear();
+          low_rank_v.clear();
+          low_rank_z.clear();
+        }
+
+      if (assemble_matrix)
+        system_matrix.compress(VectorOperation::add);
+      if (params.verbose && assemble_matrix)
+        pcout << "    assembly: cells " << cells_time << " s, coupling "
+              << assembly_timer.wall_time() - cells_time << " s" << std::endl;
+      system_rhs.compress(VectorOperation::add);
+      if (has_external_force)
+        system_rhs += external_force;
+    }
+
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble_cells(const AssemblyCoefficients &coef,
+                                      const AssemblyFields<dim>  &fields,
+                                      const bool assemble_matrix,
+                                      const bool brownian)
+    {
       CellScratch<dim> scratch(mapping, fe, QGauss<dim>(2), QGauss<dim - 1>(2));
       const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
       FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell);
@@ -740,27 +760,37 @@ namespace ifem
                                                           system_rhs);
           }
 
-      if (has_extra_mass && coef.transient)
-        assemble_extra_mass(evaluation_point, assemble_matrix);
+    }
 
-      const double cells_time = assembly_timer.wall_time();
-      if (coupling_term)
-        assemble_coupling_term(evaluation_point, assemble_matrix);
-      else if (assemble_matrix)
-        {
-          low_rank_u.clear();
-          low_rank_v.clear();
-          low_rank_z.clear();
-        }
-
-      if (assemble_matrix)
-        system_matrix.compress(VectorOperation::add);
-      if (params.verbose && assemble_matrix)
-        pcout << "    assembly: cells " << cells_time << " s, coupling "
-              << assembly_timer.wall_time() - cells_time << " s" << std::endl;
-      system_rhs.compress(VectorOperation::add);
-      if (has_external_force)
-        system_rhs += external_force;
+    template <int dim>
+    void
+    NavierStokes<dim>::assemble_boundary_residual()
+    {
+      using T = BoundaryCondition::Type;
+      if (std::none_of(params.boundary_conditions.begin(),
+                       params.boundary_conditions.end(),
+                       [](const BoundaryCondition &bc) {
+                         return bc.type == T::traction
+                                || bc.type == T::pressure;
+                       }))
+        return;
+      CellScratch<dim> scratch(mapping, fe, QGauss<dim>(2), QGauss<dim - 1>(2));
+      Vector<double>                       cell_rhs(fe.n_dofs_per_cell());
+      std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->at_boundary())
+          {
+            cell_rhs = 0;
+            assemble_boundary_terms(cell,
+                                    params.boundary_conditions,
+                                    boundary_functions,
+                                    scratch,
+                                    cell_rhs);
+            cell->get_dof_indices(dof_indices);
+            zero_constraints.distribute_local_to_global(cell_rhs,
+                                                        dof_indices,
+                                                        system_rhs);
+          }
     }
 
     template <int dim>
@@ -809,7 +839,13 @@ namespace ifem
     const TrilinosWrappers::MPI::Vector *);             \
   template void NavierStokes<dim>::assemble_extra_mass( \
     const TrilinosWrappers::MPI::Vector &,              \
-    const bool);
+    const bool);                                        \
+  template void NavierStokes<dim>::assemble_cells(      \
+    const AssemblyCoefficients &,                       \
+    const AssemblyFields<dim> &,                        \
+    const bool,                                         \
+    const bool);                                        \
+  template void NavierStokes<dim>::assemble_boundary_residual();
 
     IFEM_INSTANTIATE(2)
     IFEM_INSTANTIATE(3)

@@ -1,4 +1,5 @@
 // NavierStokes: the sparsity pattern and the assembly of a CouplingTerm.
+#include <ifem/base/exceptions.h>
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
@@ -122,6 +123,11 @@ namespace ifem
     {
       if (!term && !coupling_term)
         return;
+      if (term && params.matrix_free_operator)
+        throw InputError("Linear solver/Operator = matrix-free does not take "
+                         "a coupling term (its blocks would be recomputed in "
+                         "every GMRES product): use Operator = assembled "
+                         "with FSI/Coupling scheme = implicit");
       if (params.jacobian_reuse > 0. && params.jacobian_reuse_over_coupling)
         {
           // A lagged Jacobian: the pattern (a superset is harmless: its

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -72,6 +73,21 @@ namespace ifem
           matrix.vmult(dst, src);
           for (unsigned int c = 0; c < u.size(); ++c)
             dst.add(v[c] * src, u[c]);
+        }
+      };
+
+      /** A Newton matrix given by its product (`Linear solver/Operator`). */
+      struct ProductOperator
+      {
+        std::function<void(TrilinosWrappers::MPI::Vector &,
+                           const TrilinosWrappers::MPI::Vector &)>
+          product;
+
+        void
+        vmult(TrilinosWrappers::MPI::Vector       &dst,
+              const TrilinosWrappers::MPI::Vector &src) const
+        {
+          product(dst, src);
         }
       };
     } // namespace
@@ -151,6 +167,63 @@ namespace ifem
                             std::max(params.linear_tolerance * rhs.l2_norm(),
                                      1e-15));
       control.enable_history_data();
+
+      // The Newton matrix of the Krylov solve: the assembled one (with the
+      // coupling term's low-rank part), or the residual's finite
+      // difference at the present state (`solution`), which assemble()
+      // overwrites system_rhs for: GMRES gets a copy of the right-hand side.
+      const TrilinosWrappers::MPI::Vector b = rhs;
+      ProductOperator                     newton_matrix;
+      TrilinosWrappers::MPI::Vector       direction(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector       shifted(owned_dofs, comm);
+      TrilinosWrappers::MPI::Vector shifted_ghosted(owned_dofs,
+                                                    relevant_dofs,
+                                                    comm);
+      std::vector<types::global_dof_index> constrained_rows;
+      if (params.matrix_free_operator)
+        {
+          for (const auto i : owned_dofs)
+            if (zero_constraints.is_constrained(i))
+              constrained_rows.push_back(i);
+          shifted             = solution; // (a ghosted vector has no norm)
+          const double u_norm = shifted.l2_norm();
+          const TrilinosWrappers::MPI::Vector *stab
+            = use_stabilization_state ? &stabilization_state : nullptr;
+          newton_matrix.product = [&, u_norm, stab](
+                                    TrilinosWrappers::MPI::Vector       &dst,
+                                    const TrilinosWrappers::MPI::Vector &src) {
+            const double v_norm = src.l2_norm();
+            if (v_norm == 0.)
+              {
+                dst = 0;
+                return;
+              }
+            // the step of Knoll & Keyes (2004), a state that satisfies the
+            // constraints
+            const double e = 1e-8 * (1. + u_norm) / v_norm;
+            direction      = src;
+            zero_constraints.distribute(direction);
+            shifted = solution;
+            shifted.add(e, direction);
+            shifted_ghosted = shifted;
+            assemble(shifted_ghosted, false, stab);
+            dst = b;
+            dst -= system_rhs;
+            dst *= 1. / e;
+            // the rows the residual leaves out: the assembled matrix's
+            // diagonal there, as the condensed Jacobian has it
+            for (const auto i : constrained_rows)
+              dst[i] = system_matrix.diag_element(i) * src[i];
+            dst.compress(VectorOperation::insert);
+          };
+        }
+      else
+        newton_matrix.product = [this](TrilinosWrappers::MPI::Vector &dst,
+                                       const TrilinosWrappers::MPI::Vector
+                                         &src) {
+          LowRankOperator{system_matrix, low_rank_u, low_rank_v}.vmult(dst,
+                                                                       src);
+        };
       if (params.block_preconditioned())
         {
           if (new_matrix || !block_preconditioner)
@@ -175,12 +248,7 @@ namespace ifem
               AdditionalData(params.gmres_restart));
           try
             {
-              fgmres.solve(LowRankOperator{system_matrix,
-                                           low_rank_u,
-                                           low_rank_v},
-                           update,
-                           rhs,
-                           *block_preconditioner);
+              fgmres.solve(newton_matrix, update, b, *block_preconditioner);
             }
           catch (const SolverControl::NoConvergence &)
             {
@@ -225,10 +293,7 @@ namespace ifem
         }
       try
         {
-          gmres.solve(LowRankOperator{system_matrix, low_rank_u, low_rank_v},
-                      update,
-                      rhs,
-                      *preconditioner);
+          gmres.solve(newton_matrix, update, b, *preconditioner);
         }
       catch (const SolverControl::NoConvergence &)
         {

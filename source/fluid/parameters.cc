@@ -225,6 +225,15 @@ namespace ifem
           "Jacobian reuse decides when a new Jacobian is assembled. For a "
           "nearly static coupling (Turek-Hron FSI1) the lagged Jacobian saves "
           "the factorization of every step.");
+        prm.declare_entry(
+          "Residual",
+          "assembled",
+          Patterns::Selection("assembled|matrix-free"),
+          "How the residual's cell terms are evaluated: assembled (FEValues, "
+          "the Jacobian's code) or matrix-free (deal.II's MatrixFree with "
+          "FEEvaluation; the same weak form, faster: doc/benchmarks.md). The "
+          "Jacobian is assembled either way. matrix-free is refused with "
+          "Brownian motion.");
         prm.leave_subsection();
 
         prm.enter_subsection("Linear solver");
@@ -232,6 +241,17 @@ namespace ifem
                           "gmres",
                           Patterns::Selection("gmres|direct"),
                           "gmres (preconditioned) or direct (Amesos).");
+        prm.declare_entry(
+          "Operator",
+          "assembled",
+          Patterns::Selection("assembled|matrix-free"),
+          "The Newton matrix in GMRES's products: assembled (the sparse "
+          "Jacobian) or matrix-free (J v = (R(u + e v) - R(u)) / e, a finite "
+          "difference of the residual, e = sqrt(1e-16) (1 + |u|) / |v|: the "
+          "exact derivative of the residual, d tau/du included, while the "
+          "preconditioner comes from the assembled, possibly kept, Jacobian). "
+          "matrix-free needs Method = gmres and no coupling term (FSI/Coupling "
+          "scheme = implicit is refused).");
         prm.declare_entry("Preconditioner",
                           "ilu",
                           Patterns::Selection("ilu|amg|block|pcd|simple"),
@@ -427,11 +447,17 @@ namespace ifem
           throw InputError("Nonlinear solver/Jacobian reuse must be below 1");
         p.jacobian_reuse_over_coupling
           = prm.get_bool("Jacobian reuse over coupling");
+        p.matrix_free_residual = prm.get("Residual") == "matrix-free";
         prm.leave_subsection();
 
         prm.enter_subsection("Linear solver");
         p.linear_solver = prm.get("Method") == "direct" ? LinearSolver::direct
                                                         : LinearSolver::gmres;
+        p.matrix_free_operator = prm.get("Operator") == "matrix-free";
+        if (p.matrix_free_operator && p.linear_solver == LinearSolver::direct)
+          throw InputError("Linear solver/Operator = matrix-free needs Linear "
+                           "solver/Method = gmres (a direct solver takes the "
+                           "assembled matrix)");
         const std::string preconditioner = prm.get("Preconditioner");
         p.preconditioner        = preconditioner == "amg" ? Preconditioner::amg
                                   : preconditioner == "block" ? Preconditioner::block
@@ -589,6 +615,11 @@ namespace ifem
                          "Time stepping/Scheme");
       parse_stabilization(prm, *this);
       parse_solvers(prm, *this);
+      if (matrix_free_residual && brownian.active())
+        throw InputError("Nonlinear solver/Residual = matrix-free does not "
+                         "evaluate the random stress of Brownian motion: use "
+                         "Residual = assembled, or Brownian motion/"
+                         "Temperature = 0");
     }
   } // namespace fluid
 } // namespace ifem

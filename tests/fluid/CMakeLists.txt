@@ -11,6 +11,14 @@ ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONE
 ifem_add_test(NAME fluid_monitors_bad_input SOURCE monitors_bad_input.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid)
 ifem_add_test(NAME fluid_jacobian SOURCE jacobian.cc COMPONENTS base fluid MPI 2)
+# The matrix-free residual (Nonlinear solver/Residual = matrix-free) against
+# the FEValues assembly, to round-off, on 1 and 2 ranks.
+ifem_add_test(NAME fluid_matrix_free_residual SOURCE matrix_free_residual.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_matrix_free_residual SOURCE matrix_free_residual.cc COMPONENTS base fluid MPI 2)
+# GMRES with the residual's finite difference as its operator
+# (Linear solver/Operator = matrix-free) against the assembled Jacobian.
+ifem_add_test(NAME fluid_matrix_free_operator SOURCE matrix_free_operator.cc COMPONENTS base fluid)
+ifem_add_test(NAME fluid_matrix_free_operator SOURCE matrix_free_operator.cc COMPONENTS base fluid MPI 2)
 ifem_add_test(NAME fluid_convergence_kovasznay_2d SOURCE convergence.cc COMPONENTS base fluid ARGS 2)
 ifem_add_test(NAME fluid_convergence_beltrami_3d SOURCE convergence.cc COMPONENTS base fluid ARGS 3)
 ifem_add_test(NAME fluid_monitors_cylinder SOURCE monitors_cylinder.cc COMPONENTS base fluid)
@@ -49,6 +57,9 @@ ifem_add_prm_test(NAME fluid_bad_boundary_id PRM ${CMAKE_SOURCE_DIR}/prm/cavity_
 ifem_add_prm_test(NAME fluid_bad_direct_solver PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
   ARGS --set "Linear solver/Direct solver=Amesos_Umfpack"
   EXPECT_FAILURE "Linear solver/Direct solver = Amesos_Umfpack")
+ifem_add_prm_test(NAME fluid_bad_matrix_free_operator PRM ${CMAKE_SOURCE_DIR}/prm/cavity_re100.prm
+  ARGS --set "Linear solver/Method=direct" --set "Linear solver/Operator=matrix-free"
+  EXPECT_FAILURE "Linear solver/Operator = matrix-free needs Linear solver/Method = gmres")
 ifem_add_prm_test(NAME fluid_bad_entry PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_entry.prm
   EXPECT_FAILURE "Viscosty")
 ifem_add_prm_test(NAME fluid_bad_output_format PRM ${CMAKE_CURRENT_SOURCE_DIR}/bad_output_format.prm

@@ -1,12 +1,13 @@
 // The cost of the fluid's assembly per cell (doc/benchmarks.md, "Fluid
 // assembly"): NavierStokes<dim>::assemble() at a smooth BDF2 state on the
 // unit box (2d: 128 x 128 cells, 3d: 32^3; `--refinements n` sets 2^n
-// cells per side), SUPG + PSPG + LSIC, the residual alone and the residual
-// with the Jacobian, each timed over repeated calls (wall, one rank):
+// cells per side), SUPG + PSPG + LSIC, the residual alone, the residual
+// with the Jacobian, and the residual of `Nonlinear solver/Residual =
+// matrix-free`, each timed over repeated calls (wall, one rank):
 //   fluid_assembly_cost [--dim 2|3] [--refinements n] [--repeat k]
-// prints the microseconds per cell of both. A measurement, label
-// benchmark; the check is only that both assemblies give the same residual
-// (to round-off), so a residual-only path cannot drift from the Jacobian's.
+// prints the microseconds per cell of each. A measurement, label
+// benchmark; the check is only that the three give the same residual (to
+// round-off), so a residual-only path cannot drift from the Jacobian's.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/function.h>
@@ -67,17 +68,23 @@ namespace
     params.boundary_conditions
       = ifem_tests::wall_inflow_outflow(dim == 2 ? "1; 0" : "1; 0; 0", "0");
     NavierStokes<dim> ns(comm, params);
-    ns.make_mesh();
-    ns.setup();
+    params.matrix_free_residual = true;
+    NavierStokes<dim> mf(comm, params);
+    for (NavierStokes<dim> *n : {&ns, &mf})
+      {
+        n->make_mesh();
+        n->setup();
+      }
     ns.set_initial_condition(State<dim>(0.));
     const auto u = ns.get_solution();
-    {
-      ns.set_initial_condition(State<dim>(0.1));
-      const auto old = ns.get_solution();
-      ns.set_initial_condition(State<dim>(0.2));
-      ns.set_old_solutions(old, ns.get_solution());
-    }
-    ns.set_time_discretization({{1.5, -2., 0.5}}, 0.01);
+    for (NavierStokes<dim> *n : {&ns, &mf})
+      {
+        n->set_initial_condition(State<dim>(0.1));
+        const auto old = n->get_solution();
+        n->set_initial_condition(State<dim>(0.2));
+        n->set_old_solutions(old, n->get_solution());
+        n->set_time_discretization({{1.5, -2., 0.5}}, 0.01);
+      }
     const double cells = ns.get_triangulation().n_global_active_cells();
 
     Timer timer;
@@ -91,6 +98,16 @@ namespace
     const double jacobian = timer.wall_time() / repeat;
     r -= ns.get_system_rhs();
     const double mismatch = r.l2_norm() / ns.get_system_rhs().l2_norm();
+    timer.restart();
+    mf.assemble(u, false);
+    const double setup = timer.wall_time();
+    timer.restart();
+    for (unsigned int k = 0; k < repeat; ++k)
+      mf.assemble(u, false);
+    const double matrix_free = timer.wall_time() / repeat;
+    r = mf.get_system_rhs();
+    r -= ns.get_system_rhs();
+    const double mf_mismatch = r.l2_norm() / ns.get_system_rhs().l2_norm();
 
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       std::cout << dim << "d, " << cells << " cells, "
@@ -98,9 +115,13 @@ namespace
                 << std::setprecision(3) << 1e6 * residual / cells
                 << " us/cell, residual + Jacobian " << 1e6 * jacobian / cells
                 << " us/cell (" << residual << " s, " << jacobian
-                << " s per assembly); residuals agree to " << mismatch
-                << std::endl;
+                << " s per assembly), matrix-free residual "
+                << 1e6 * matrix_free / cells << " us/cell (" << matrix_free
+                << " s, its first call " << setup
+                << " s); residuals agree to " << mismatch << " and "
+                << mf_mismatch << std::endl;
     ifem_tests::check_close("residual of both assemblies", mismatch, 0., 1e-12);
+    ifem_tests::check_close("matrix-free residual", mf_mismatch, 0., 1e-12);
   }
 } // namespace
 

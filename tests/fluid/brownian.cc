@@ -409,6 +409,11 @@ namespace
                         {"Brownian motion/Temperature", "300"},
                         {"Brownian motion/Boltzmann constant", "0"}},
                        "Brownian motion/Boltzmann constant");
+    expect_input_error({bdf1,
+                        {"Brownian motion/Temperature", "300"},
+                        {"Brownian motion/Seed", "3"},
+                        {"Nonlinear solver/Residual", "matrix-free"}},
+                       "Nonlinear solver/Residual = matrix-free");
   }
 } // namespace
 

@@ -75,6 +75,11 @@ ifem_add_prm_test(NAME fsi_bad_coupling_scheme
   PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
   ARGS --set "FSI/Coupling scheme=fully-implicit"
   EXPECT_FAILURE "Coupling scheme")
+ifem_add_prm_test(NAME fsi_bad_matrix_free_operator
+  PRM ${CMAKE_SOURCE_DIR}/prm/disc_in_cavity.prm
+  ARGS --set "FSI/Coupling scheme=implicit" --set "Linear solver/Method=gmres"
+    --set "Linear solver/Operator=matrix-free" --set "Output/Write fields=false"
+  EXPECT_FAILURE "Linear solver/Operator = matrix-free does not take a coupling term")
 # Stability edges (doc/fsi_scenes.md, stability map; 16x16 fluid, T = 0.5).
 # "Bounded" is checked by tests/fsi/run_checks.cc from statistics.csv: the
 # run reaches its End time (the driver stops a run in which a solid node

@@ -162,6 +162,11 @@ namespace ifem
     template <int dim>
     class BlockSchurPreconditioner;
     class DirectSolver;
+    template <int dim>
+    class MatrixFreeResidual;
+    struct AssemblyCoefficients;
+    template <int dim>
+    struct AssemblyFields;
 
     template <int dim>
     class NavierStokes
@@ -533,6 +538,18 @@ namespace ifem
       /** Back to the state before begin_time_step(). */
       void
       roll_back_time_step();
+      /** The cell and boundary terms of assemble() by FEValues, condensed
+          into system_rhs and (if @p assemble_matrix) system_matrix; with
+          @p brownian the random stress too. */
+      void
+      assemble_cells(const AssemblyCoefficients &coef,
+                     const AssemblyFields<dim>  &fields,
+                     const bool                  assemble_matrix,
+                     const bool                  brownian);
+      /** The traction and pressure boundaries' terms of the residual alone
+          (the matrix-free residual's complement), into system_rhs. */
+      void
+      assemble_boundary_residual();
       /** The extra lumped mass's terms of a transient step, condensed into
           system_rhs and (if @p assemble_matrix) system_matrix. */
       void
@@ -603,6 +620,10 @@ namespace ifem
       /** `Linear solver/Preconditioner = block` (navier_stokes_solver.cc). */
       std::shared_ptr<BlockSchurPreconditioner<dim>> block_preconditioner;
       bool                                           jacobian_valid = false;
+      /** `Nonlinear solver/Residual = matrix-free`: the cell terms of the
+          residual (matrix_free_residual.cc), built on first use and again
+          when the constrained DoFs change. */
+      std::shared_ptr<MatrixFreeResidual<dim>> matrix_free_residual;
       /** The (sorted) coupling groups system_matrix's pattern was built
           with; empty without a term. */
       std::vector<std::vector<types::global_dof_index>> pattern_groups;

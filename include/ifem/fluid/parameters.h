@@ -162,6 +162,11 @@ namespace ifem
           that fits the kept sparsity pattern, the removal of the term and
           a new extra mass (a lagged Jacobian; the residual is current). */
       bool jacobian_reuse_over_coupling = false;
+      /** `Nonlinear solver/Residual`: the residual's cell terms by FEValues
+          (assembled, with the Jacobian's code) or by MatrixFree and
+          FEEvaluation (matrix-free; not with
+          `Brownian motion`). The Jacobian is assembled either way. */
+      bool matrix_free_residual = false;
 
       /** `Linear solver` */
       enum class LinearSolver
@@ -198,6 +203,11 @@ namespace ifem
                    || preconditioner == Preconditioner::pcd
                    || preconditioner == Preconditioner::simple);
       }
+      /** `Linear solver/Operator = matrix-free`: GMRES multiplies by the
+          finite difference of the residual, (R(u + e v) - R(u)) / e,
+          instead of the assembled Jacobian, which then only gives the
+          preconditioner (gmres only; no coupling term). */
+      bool           matrix_free_operator  = false;
       LinearSolver   linear_solver         = LinearSolver::gmres;
       Preconditioner preconditioner        = Preconditioner::ilu;
       double         linear_tolerance      = 1e-6;
