@@ -1,18 +1,23 @@
 #!/usr/bin/python3
 """A cell squeezing through a capillary (prm/rbc_capillary_3d.prm): the
-driving pressure dp = p(1, 0, 0) - p(39, 0, 0) and the cavity's volume
-change against time, and the cell's shape at four times, cut by the plane
-z = 0 over the fluid's speed, the membrane coloured by its von Mises
-stress. Writes doc/data/rbc_capillary.csv (time, dp, flux_out, cell_x,
-cell_enclosed_volume_change, cell_volume_change) and
+driving pressure dp = p(1, 0, 0) - p(39, 0, 0) and the volume changes of
+the cell, its cavity and its membrane against time, and the cell's shape
+at four times, cut by the plane z = 0 over the fluid's speed, the
+membrane coloured by its von Mises stress. Writes
+doc/data/rbc_capillary.csv (time, dp, flux_out, cell_x,
+cell_enclosed_volume_change: the volume inside the outer surface, or with
+--cavity the cavity's; cell_volume_change: the membrane's) and
 doc/figures/rbc_capillary.png.
 
     tools/plot_rbc_capillary.py RUN_DIR [--empty-dp DP] [--steps a b c d]
+        [--cavity]
 
 RUN_DIR is the run's `Output directory` (statistics.csv, solution-NNNN.pvtu
 and cell/solid-NNNN.vtu); --empty-dp draws the empty tube's dp at the same
 flow rate (the plug-flow level); --steps picks the four output steps
-(default: the cell's centre nearest x = 12, 20, 26 and 31 um).
+(default: the cell's centre nearest x = 12, 20, 26 and 31 um); --cavity
+for a run whose `Enclosed volume boundaries` is the inner surface (0)
+instead of the outer one (1, the .prm's).
 """
 import argparse
 import csv
@@ -70,6 +75,7 @@ def main():
     ap.add_argument("run")
     ap.add_argument("--empty-dp", type=float, default=None)
     ap.add_argument("--steps", type=int, nargs=4, default=None)
+    ap.add_argument("--cavity", action="store_true")
     a = ap.parse_args()
 
     stats = list(csv.DictReader(open(os.path.join(a.run, "statistics.csv"))))
@@ -108,12 +114,13 @@ def main():
     ax_p.set_ylabel("dp [Pa]")
     ax_p.legend(fontsize=8)
     ax_p.set_title("driving pressure at a prescribed flow rate")
-    Vc = np.array([float(r["cell_enclosed_volume"]) for r in stats])
+    Ve = np.array([float(r["cell_enclosed_volume"]) for r in stats])
     Vm = np.array([float(r["cell_volume"]) for r in stats])
-    ax_v.plot(t, 100 * ((Vc + Vm) / (Vc[0] + Vm[0]) - 1), "k-",
+    cell, cavity = (Ve + Vm, Ve) if a.cavity else (Ve, Ve - Vm)
+    ax_v.plot(t, 100 * (cell / cell[0] - 1), "k-",
               label="cell (cavity + membrane)")
-    ax_v.plot(t, 100 * col["cell_enclosed_volume_change"], label="cavity")
-    ax_v.plot(t, 100 * col["cell_volume_change"], label="membrane")
+    ax_v.plot(t, 100 * (cavity / cavity[0] - 1), label="cavity")
+    ax_v.plot(t, 100 * (Vm / Vm[0] - 1), label="membrane")
     ax_v.set_xlabel("t [s]")
     ax_v.set_ylabel("volume change [%]")
     ax_v.legend(fontsize=8)

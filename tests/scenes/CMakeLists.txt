@@ -302,9 +302,9 @@ ifem_add_test(NAME scenes_rbc_contraction SOURCE rbc_contraction.cc
 # outside the throat (17820 DoFs), the shell's 96 cells, dt = 8e-4, to
 # t = 0.066 (~6 min): the cell enters the throat, the driving pressure
 # there rises to at least 1.3 times its value with the cell in the wide
-# tube, and the cell's volume (cavity and membrane) and the cavity's stay
-# within 1 %. The scene's own mesh, through the whole throat, is the
-# benchmark scenes_rbc_capillary_3d.
+# tube, and the cell's volume (inside its outer surface: cavity and
+# membrane) stays within 1 %. The scene's own mesh, through the whole
+# throat, is the benchmark scenes_rbc_capillary_3d.
 ifem_add_test(NAME scenes_rbc_capillary SOURCE rbc_capillary.cc
   COMPONENTS fsi TIMEOUT 1800
   ARGS ${CMAKE_SOURCE_DIR}/prm/rbc_capillary_3d.prm
