@@ -84,6 +84,9 @@ namespace ifem
       /** cell->diameter() of each cell batch's lanes (1 on empty lanes). */
       std::vector<VA> diameters;
       LAVector        u, u_stab, u_old, u_older, density, dst;
+      /** tau_at_point()'s buffer: the Q1 gradients at one point. */
+      mutable std::vector<Tensor<1, dim>> real_gradients
+        = std::vector<Tensor<1, dim>>(n_shapes);
       /** Per Trilinos map: the local index of each owned DoF in it. */
       std::map<const void *, std::vector<int>> local_indices;
     };
@@ -176,9 +179,9 @@ namespace ifem
       VA                         &tau,
       VA                         &tau_c) const
     {
-      std::vector<Tensor<1, dim>> gradients(n_shapes);
-      tau   = 0.;
-      tau_c = 0.;
+      std::vector<Tensor<1, dim>> &gradients = real_gradients;
+      tau                                    = 0.;
+      tau_c                                  = 0.;
       for (unsigned int v = 0;
            v < matrix_free.n_active_entries_per_cell_batch(batch);
            ++v)

@@ -187,8 +187,14 @@ namespace ifem
               constrained_rows.push_back(i);
           shifted             = solution; // (a ghosted vector has no norm)
           const double u_norm = shifted.l2_norm();
+          // tau and the element length from the stabilization state, or
+          // frozen at the present iterate: the product is then linear in v
+          // (through the flow-direction length, d tau/du jumps where u.grad
+          // N_a changes sign and grows like 1/|u| where the flow stops,
+          // which took DFG 3D-1Z's steady Newton to a line search without
+          // descent and doubled its BDF2 iterations)
           const TrilinosWrappers::MPI::Vector *stab
-            = use_stabilization_state ? &stabilization_state : nullptr;
+            = use_stabilization_state ? &stabilization_state : &solution;
           newton_matrix.product = [&, u_norm, stab](
                                     TrilinosWrappers::MPI::Vector       &dst,
                                     const TrilinosWrappers::MPI::Vector &src) {

@@ -247,9 +247,10 @@ namespace ifem
           Patterns::Selection("assembled|matrix-free"),
           "The Newton matrix in GMRES's products: assembled (the sparse "
           "Jacobian) or matrix-free (J v = (R(u + e v) - R(u)) / e, a finite "
-          "difference of the residual, e = sqrt(1e-16) (1 + |u|) / |v|: the "
-          "exact derivative of the residual, d tau/du included, while the "
-          "preconditioner comes from the assembled, possibly kept, Jacobian). "
+          "difference of the residual, e = 1e-8 (1 + |u|) / |v|, tau from "
+          "the stabilization state or frozen at the present iterate: the "
+          "Jacobian of the present iterate, while the preconditioner comes "
+          "from the assembled, possibly kept, Jacobian). "
           "matrix-free needs Method = gmres and no coupling term (FSI/Coupling "
           "scheme = implicit is refused).");
         prm.declare_entry("Preconditioner",

@@ -3,7 +3,8 @@
 // unit box (2d: 128 x 128 cells, 3d: 32^3; `--refinements n` sets 2^n
 // cells per side), SUPG + PSPG + LSIC, the residual alone, the residual
 // with the Jacobian, and the residual of `Nonlinear solver/Residual =
-// matrix-free`, each timed over repeated calls (wall, one rank):
+// matrix-free`, each timed over repeated calls, and a product with the
+// assembled Jacobian (wall, one rank):
 //   fluid_assembly_cost [--dim 2|3] [--refinements n] [--repeat k]
 // prints the microseconds per cell of each. A measurement, label
 // benchmark; the check is only that the three give the same residual (to
@@ -98,6 +99,13 @@ namespace
     const double jacobian = timer.wall_time() / repeat;
     r -= ns.get_system_rhs();
     const double mismatch = r.l2_norm() / ns.get_system_rhs().l2_norm();
+    // one product with the assembled Jacobian, for the matrix-free
+    // operator's product (one residual) to compare with
+    TrilinosWrappers::MPI::Vector product(ns.get_system_rhs());
+    timer.restart();
+    for (unsigned int k = 0; k < 10 * repeat; ++k)
+      ns.get_system_matrix().vmult(product, ns.get_system_rhs());
+    const double vmult = timer.wall_time() / (10 * repeat);
     timer.restart();
     mf.assemble(u, false);
     const double setup = timer.wall_time();
@@ -105,7 +113,7 @@ namespace
     for (unsigned int k = 0; k < repeat; ++k)
       mf.assemble(u, false);
     const double matrix_free = timer.wall_time() / repeat;
-    r = mf.get_system_rhs();
+    r                        = mf.get_system_rhs();
     r -= ns.get_system_rhs();
     const double mf_mismatch = r.l2_norm() / ns.get_system_rhs().l2_norm();
 
@@ -117,7 +125,8 @@ namespace
                 << " us/cell (" << residual << " s, " << jacobian
                 << " s per assembly), matrix-free residual "
                 << 1e6 * matrix_free / cells << " us/cell (" << matrix_free
-                << " s, its first call " << setup
+                << " s, its first call " << setup << " s), Jacobian vmult "
+                << 1e6 * vmult / cells << " us/cell (" << vmult
                 << " s); residuals agree to " << mismatch << " and "
                 << mf_mismatch << std::endl;
     ifem_tests::check_close("residual of both assemblies", mismatch, 0., 1e-12);

@@ -8,9 +8,9 @@
 //     tolerance 1e-10);
 // (2) three BDF2 steps with `Jacobian reuse = 0.6` (the preconditioner
 //     kept over iterations and steps): each step's solution is the
-//     assembled run's to 1e-7, and the matrix-free operator, exact at
-//     every iterate, needs no more Newton iterations than the kept
-//     assembled Jacobian does.
+//     assembled run's to 1e-7, and the matrix-free operator, the Jacobian
+//     at every iterate (with tau frozen there), needs no more Newton
+//     iterations than the kept assembled Jacobian does.
 #include <ifem/fluid/navier_stokes.h>
 
 #include <deal.II/base/mpi.h>
