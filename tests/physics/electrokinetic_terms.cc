@@ -37,6 +37,7 @@
 
 #include "../tests.h"
 #include "common.h"
+#include "prm_text.h"
 
 using namespace dealii;
 using namespace ifem;
@@ -51,28 +52,14 @@ namespace
     t << "subsection Mesh\n set Grid generator = hyper_ball\n"
       << " set Grid arguments = " << arguments << "\n"
       << " set Global refinements = " << refinements << "\nend\n";
-    ParameterHandler prm;
-    solid::Solid<dim>::declare_parameters(prm);
-    ifem::parse_parameters(prm, t.str(), "test", {});
-    solid::SolidParameters<dim> p;
-    p.parse_parameters(prm);
-    return std::make_unique<solid::Solid<dim>>(p);
+    return physics_tests::solid_from_text<dim>(t.str());
   }
 
   template <int dim>
   std::unique_ptr<physics::InteractionTerm<dim>>
   make_term(const std::string &term, const std::string &entries)
   {
-    const std::string text = "subsection Interactions\n set Terms = " + term
-                             + "\n subsection " + term + "\n" + entries
-                             + "\n end\nend\n";
-    ParameterHandler prm;
-    physics::InteractionParameters::declare_parameters(prm, text);
-    ifem::parse_parameters(prm, text, "test", {});
-    physics::InteractionParameters p;
-    p.parse_parameters(prm);
-    auto terms = p.create_terms<dim>(prm, {"A"});
-    return std::move(terms.front());
+    return physics_tests::term_from_text<dim>(term, entries, {"A"});
   }
 
   /** The sum of the term's nodal forces on the one solid @p s. */

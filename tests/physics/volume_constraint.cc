@@ -26,6 +26,7 @@
 #include <string>
 
 #include "../tests.h"
+#include "prm_text.h"
 
 using namespace dealii;
 using namespace ifem;
@@ -44,28 +45,14 @@ namespace
       << "\n set Global refinements = 1\nend\n"
       << "subsection Solid\n set Finite element degree = " << degree
       << "\n set Enclosed volume boundaries = " << ids << "\nend\n";
-    ParameterHandler prm;
-    solid::Solid<dim>::declare_parameters(prm);
-    ifem::parse_parameters(prm, t.str(), "test", {});
-    solid::SolidParameters<dim> p;
-    p.parse_parameters(prm);
-    return std::make_unique<solid::Solid<dim>>(p, MPI_COMM_SELF);
+    return physics_tests::solid_from_text<dim>(t.str(), MPI_COMM_SELF);
   }
 
   template <int dim>
   std::unique_ptr<physics::InteractionTerm<dim>>
   make_term(const std::string &entries)
   {
-    const std::string text = "subsection Interactions\n set Terms = volume\n"
-                             " subsection volume\n"
-                             + entries + "\n end\nend\n";
-    ParameterHandler prm;
-    physics::InteractionParameters::declare_parameters(prm, text);
-    ifem::parse_parameters(prm, text, "test", {});
-    physics::InteractionParameters p;
-    p.parse_parameters(prm);
-    auto terms = p.create_terms<dim>(prm, {"A"});
-    return std::move(terms.front());
+    return physics_tests::term_from_text<dim>("volume", entries, {"A"});
   }
 
   template <int dim>

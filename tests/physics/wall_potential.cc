@@ -36,6 +36,7 @@
 #include <string>
 
 #include "../tests.h"
+#include "prm_text.h"
 
 using namespace dealii;
 using namespace ifem;
@@ -53,29 +54,16 @@ namespace
       << " set Grid arguments = " << arguments << "\nend\n"
       << "subsection Solid\n set Finite element degree = " << degree
       << "\nend\n";
-    ParameterHandler prm;
-    solid::Solid<dim>::declare_parameters(prm);
-    ifem::parse_parameters(prm, t.str(), "test", {});
-    solid::SolidParameters<dim> p;
-    p.parse_parameters(prm);
-    return std::make_unique<solid::Solid<dim>>(p, MPI_COMM_SELF);
+    return physics_tests::solid_from_text<dim>(t.str(), MPI_COMM_SELF);
   }
 
   template <int dim>
   std::unique_ptr<physics::WallPotential<dim>>
   make_term(const std::string &entries)
   {
-    const std::string text = "subsection Interactions\n set Terms = wall\n"
-                             " subsection wall\n"
-                             + entries + "\n end\nend\n";
-    ParameterHandler prm;
-    physics::InteractionParameters::declare_parameters(prm, text);
-    ifem::parse_parameters(prm, text, "test", {});
-    physics::InteractionParameters p;
-    p.parse_parameters(prm);
-    auto terms = p.create_terms<dim>(prm, names);
     return std::unique_ptr<physics::WallPotential<dim>>(
-      dynamic_cast<physics::WallPotential<dim> *>(terms.front().release()));
+      dynamic_cast<physics::WallPotential<dim> *>(
+        physics_tests::term_from_text<dim>("wall", entries, names).release()));
   }
 
   /** The disc (2d) or ball (3d) of radius 1 at 0, distributed. */
