@@ -129,6 +129,7 @@ namespace ifem
       find_clamped_components();
       check_monitor_points();
       check_enclosed_volume_boundaries();
+      reference_enclosed_volume = enclosed_volume(Vector<double>(u.size()));
     }
 
     template <int dim>

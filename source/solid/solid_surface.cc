@@ -158,7 +158,7 @@ namespace ifem
     double
     Solid<dim>::enclosed_volume(const bool current) const
     {
-      return enclosed_volume(current ? u : Vector<double>(u.size()));
+      return current ? enclosed_volume(u) : reference_enclosed_volume;
     }
 
     template <int dim>

@@ -486,7 +486,8 @@ namespace ifem
        * inside it, the solid's and its cavities'). The surface is the FE
        * interpolation of the nodes, so a rigid motion leaves the value
        * unchanged and x = A X + c scales it by det A to round-off. Zero
-       * without such boundaries.
+       * without such boundaries. The reference value is computed once, at
+       * construction.
        */
       double
       enclosed_volume(const bool current = true) const;
@@ -723,6 +724,10 @@ namespace ifem
       double         current_time = 0;
       /** dt and t^{n+1} of the step begin_time_step() started. */
       double step_dt = 0, step_time = 0;
+
+      /** enclosed_volume(false), computed once: the reference
+          configuration does not change after construction. */
+      double reference_enclosed_volume = 0;
 
       // nodes
       std::vector<Point<dim>>                               node_points;
