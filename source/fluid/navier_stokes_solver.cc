@@ -172,16 +172,18 @@ namespace ifem
       // coupling term's low-rank part), or the residual's finite
       // difference at the present state (`solution`), which assemble()
       // overwrites system_rhs for: GMRES gets a copy of the right-hand side.
-      const TrilinosWrappers::MPI::Vector b = rhs;
-      ProductOperator                     newton_matrix;
-      TrilinosWrappers::MPI::Vector       direction(owned_dofs, comm);
-      TrilinosWrappers::MPI::Vector       shifted(owned_dofs, comm);
-      TrilinosWrappers::MPI::Vector shifted_ghosted(owned_dofs,
-                                                    relevant_dofs,
-                                                    comm);
+      // (the work vectors only then)
+      TrilinosWrappers::MPI::Vector rhs_copy, direction, shifted,
+        shifted_ghosted;
+      const TrilinosWrappers::MPI::Vector &b
+        = params.matrix_free_operator ? (rhs_copy = rhs) : rhs;
+      ProductOperator                      newton_matrix;
       std::vector<types::global_dof_index> constrained_rows;
       if (params.matrix_free_operator)
         {
+          direction.reinit(owned_dofs, comm);
+          shifted.reinit(owned_dofs, comm);
+          shifted_ghosted.reinit(owned_dofs, relevant_dofs, comm);
           for (const auto i : owned_dofs)
             if (zero_constraints.is_constrained(i))
               constrained_rows.push_back(i);
@@ -195,41 +197,41 @@ namespace ifem
           // descent and doubled its BDF2 iterations)
           const TrilinosWrappers::MPI::Vector *stab
             = use_stabilization_state ? &stabilization_state : &solution;
-          newton_matrix.product = [&, u_norm, stab](
-                                    TrilinosWrappers::MPI::Vector       &dst,
-                                    const TrilinosWrappers::MPI::Vector &src) {
-            const double v_norm = src.l2_norm();
-            if (v_norm == 0.)
-              {
-                dst = 0;
-                return;
-              }
-            // the step of Knoll & Keyes (2004), a state that satisfies the
-            // constraints
-            const double e = 1e-8 * (1. + u_norm) / v_norm;
-            direction      = src;
-            zero_constraints.distribute(direction);
-            shifted = solution;
-            shifted.add(e, direction);
-            shifted_ghosted = shifted;
-            assemble(shifted_ghosted, false, stab);
-            dst = b;
-            dst -= system_rhs;
-            dst *= 1. / e;
-            // the rows the residual leaves out: the assembled matrix's
-            // diagonal there, as the condensed Jacobian has it
-            for (const auto i : constrained_rows)
-              dst[i] = system_matrix.diag_element(i) * src[i];
-            dst.compress(VectorOperation::insert);
-          };
+          newton_matrix.product
+            = [&, u_norm, stab](TrilinosWrappers::MPI::Vector       &dst,
+                                const TrilinosWrappers::MPI::Vector &src) {
+                const double v_norm = src.l2_norm();
+                if (v_norm == 0.)
+                  {
+                    dst = 0;
+                    return;
+                  }
+                // the step of Knoll & Keyes (2004), a state that satisfies the
+                // constraints
+                const double e = 1e-8 * (1. + u_norm) / v_norm;
+                direction      = src;
+                zero_constraints.distribute(direction);
+                shifted = solution;
+                shifted.add(e, direction);
+                shifted_ghosted = shifted;
+                assemble(shifted_ghosted, false, stab);
+                dst = b;
+                dst -= system_rhs;
+                dst *= 1. / e;
+                // the rows the residual leaves out: the assembled matrix's
+                // diagonal there, as the condensed Jacobian has it
+                for (const auto i : constrained_rows)
+                  dst[i] = system_matrix.diag_element(i) * src[i];
+                dst.compress(VectorOperation::insert);
+              };
         }
       else
-        newton_matrix.product = [this](TrilinosWrappers::MPI::Vector &dst,
-                                       const TrilinosWrappers::MPI::Vector
-                                         &src) {
-          LowRankOperator{system_matrix, low_rank_u, low_rank_v}.vmult(dst,
-                                                                       src);
-        };
+        newton_matrix.product
+          = [this](TrilinosWrappers::MPI::Vector       &dst,
+                   const TrilinosWrappers::MPI::Vector &src) {
+              LowRankOperator{system_matrix, low_rank_u, low_rank_v}.vmult(dst,
+                                                                           src);
+            };
       if (params.block_preconditioned())
         {
           if (new_matrix || !block_preconditioner)

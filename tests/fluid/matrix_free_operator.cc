@@ -57,7 +57,6 @@ namespace
     params.newton_relative_tolerance = 0.;
     params.matrix_free_operator      = matrix_free;
     params.matrix_free_residual      = matrix_free;
-    params.verbose                   = getenv("VERBOSE") != nullptr;
     if (transient)
       {
         params.time.scheme           = ifem::TimeStepping::Scheme::bdf2;
